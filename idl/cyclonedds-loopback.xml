@@ -1,0 +1,31 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- picket's Cyclone DDS configuration: every process the project starts uses it (CYCLONEDDS_URI).
+     DDS stays on loopback; multicast is forced on lo (it has no MULTICAST flag) so discovery does not
+     fall back to participant indices and their 9-participant limit; a 1 s participant lease notices
+     dead processes fast; PICKET_DDS_TAG keeps parallel fleets and test runs apart. -->
+<CycloneDDS xmlns="https://cdds.io/config">
+  <Domain Id="any">
+    <General>
+      <Interfaces>
+        <NetworkInterface name="lo" multicast="true"/>
+      </Interfaces>
+      <AllowMulticast>true</AllowMulticast>
+      <MaxMessageSize>65500B</MaxMessageSize>
+    </General>
+    <Discovery>
+      <ParticipantIndex>none</ParticipantIndex>
+      <LeaseDuration>1s</LeaseDuration>
+      <Tag>${PICKET_DDS_TAG:-picket}</Tag>
+    </Discovery>
+    <Internal>
+      <SocketReceiveBufferSize min="default" max="8MB"/>
+      <Test>
+        <XmitLossiness>${PICKET_DDS_XMIT_LOSS_PERMILLE:-0}</XmitLossiness>
+      </Test>
+    </Internal>
+    <Tracing>
+      <Verbosity>${PICKET_DDS_VERBOSITY:-warning}</Verbosity>
+      <OutputFile>stderr</OutputFile>
+    </Tracing>
+  </Domain>
+</CycloneDDS>

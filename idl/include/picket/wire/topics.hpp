@@ -1,0 +1,48 @@
+// topic names and the type descriptor of each generated type
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "control.h"
+#include "fleet.h"
+#include "sensors.h"
+#include "sim.h"
+
+namespace picket::wire {
+
+inline constexpr std::string_view kFleetRobotsTopic = "fleet/robots";
+inline constexpr std::string_view kFleetClaimsTopic = "fleet/claims";
+inline constexpr std::string_view kSimTruthTopic = "sim/truth";
+inline constexpr std::string_view kSimEventsTopic = "sim/events";
+
+// "robot/<id>/sonar"
+std::string sonar_topic(std::uint32_t robot_id);
+// "robot/<id>/rgbd"
+std::string rgbd_topic(std::uint32_t robot_id);
+// "robot/<id>/wheels"
+std::string wheels_topic(std::uint32_t robot_id);
+// "intruder/<name>/wheels"
+std::string intruder_wheels_topic(std::string_view intruder);
+
+// maps a generated C type to its idlc descriptor
+template <class T>
+struct TypeSupport;
+
+#define PICKET_WIRE_TYPE(T)                                               \
+  template <>                                                             \
+  struct TypeSupport<T> {                                                 \
+    static const dds_topic_descriptor_t* descriptor() { return &T##_desc; } \
+  }
+PICKET_WIRE_TYPE(picket_msg_SonarScan);
+PICKET_WIRE_TYPE(picket_msg_RgbdFrame);
+PICKET_WIRE_TYPE(picket_msg_WheelCommand);
+PICKET_WIRE_TYPE(picket_msg_IntruderOverride);
+PICKET_WIRE_TYPE(picket_msg_RobotPresence);
+PICKET_WIRE_TYPE(picket_msg_Claim);
+PICKET_WIRE_TYPE(picket_msg_WorldTruth);
+PICKET_WIRE_TYPE(picket_msg_SimEvent);
+#undef PICKET_WIRE_TYPE
+
+}  // namespace picket::wire
