@@ -1,0 +1,19 @@
+# picket-sim: the DDS server over the world; the pure server logic is its own library (unit-tested)
+add_library(picket_server_logic STATIC src/fleet_registry.cpp src/command_gate.cpp)
+target_include_directories(picket_server_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+picket_add_flags(picket_server_logic)
+
+if(NOT TARGET picket_sensors)
+  message(WARNING "picket_sensors is not part of this build: picket-sim is left out")
+  return()
+endif()
+add_library(picket_server STATIC src/sim_server.cpp src/snapshot.cpp)
+target_include_directories(picket_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(picket_server PUBLIC picket_server_logic picket_sensors picket_world picket_wire
+  picket_scenario PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+target_include_directories(picket_server PRIVATE ${OpenCV_INCLUDE_DIRS})
+picket_add_flags(picket_server)
+
+add_executable(picket-sim main.cpp)
+target_link_libraries(picket-sim PRIVATE picket_server CLI11::CLI11)
+picket_add_flags(picket-sim)

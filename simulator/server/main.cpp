@@ -1,0 +1,62 @@
+// picket-sim: the ODE physics server. Parse, build, run, clean exit.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+
+#include "picket/scenario/scenario.hpp"
+#include "picket/sim/sim_server.hpp"
+#include "picket/wire/log.hpp"
+#include "picket/wire/waitset.hpp"
+
+int main(int argc, char** argv) {
+  // first, so every thread (Cyclone's too) inherits the blocked stop signals
+  picket::wire::ShutdownSignal shutdown;
+  CLI::App app{"picket-sim: the ODE world, its sensors and its ground truth on DDS"};
+  std::string scenario_path;
+  std::string clock = "realtime";
+  picket::sim::ServerOptions options;
+  int snapshot_id = -1;
+  std::string snapshot_dir;
+  double snapshot_time_s = 0.0;
+  bool no_cameras = false;
+  app.add_option("--scenario", scenario_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  app.add_option("--clock", clock, "realtime (paced to the wall clock) or lockstep (waits for every robot)")
+      ->check(CLI::IsMember({"realtime", "lockstep"}));
+  app.add_option("--rtf", options.rtf, "realtime: sim seconds per wall second")->check(CLI::PositiveNumber);
+  app.add_option("--duration", options.duration_s, "stop after this many sim seconds (0 = until stopped)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--wait-robots", options.wait_robots, "lockstep: hold frame 0 until this many robots are online")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--wait-robots-timeout", options.wait_robots_timeout_s, "... for at most this many wall seconds");
+  app.add_option("--lockstep-timeout", options.lockstep_timeout_s, "lockstep: wall seconds to wait for answers")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--no-cameras", no_cameras, "publish sonar only (no RGB-D rendering)");
+  app.add_option("--snapshot", snapshot_id, "write robot ID's colour and depth images as PNG, then exit");
+  app.add_option("--out", snapshot_dir, "--snapshot: output folder");
+  app.add_option("--at", snapshot_time_s, "--snapshot: sim time of the picture (s)");
+  CLI11_PARSE(app, argc, argv);
+  options.clock = clock == "lockstep" ? picket::sim::ClockMode::kLockstep : picket::sim::ClockMode::kRealtime;
+  options.cameras = !no_cameras;
+
+  picket::wire::init_logging("picket-sim");
+  try {
+    picket::scenario::Scenario scenario = picket::scenario::load_scenario(scenario_path);
+    if (snapshot_id >= 0) {
+      if (snapshot_dir.empty()) throw std::invalid_argument("--snapshot needs --out DIR");
+      for (const std::string& f :
+           picket::sim::write_snapshot(scenario, static_cast<std::uint32_t>(snapshot_id), snapshot_time_s,
+                                       snapshot_dir)) {
+        std::printf("%s\n", f.c_str());
+      }
+      return 0;
+    }
+    spdlog::info("scenario {} ({}), clock {}, rtf {}", scenario.name, scenario_path, clock, options.rtf);
+    picket::sim::SimServer server(std::move(scenario), options, shutdown);
+    server.run();
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}

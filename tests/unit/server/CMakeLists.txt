@@ -1,0 +1,1 @@
+picket_add_test(NAME test_server_logic SOURCES test_server_logic.cpp LIBS picket_server_logic)
