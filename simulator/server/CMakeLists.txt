@@ -17,3 +17,7 @@ picket_add_flags(picket_server)
 add_executable(picket-sim main.cpp)
 target_link_libraries(picket-sim PRIVATE picket_server CLI11::CLI11)
 picket_add_flags(picket-sim)
+
+add_executable(picket-responder responder.cpp)
+target_link_libraries(picket-responder PRIVATE picket_wire CLI11::CLI11)
+picket_add_flags(picket-responder)

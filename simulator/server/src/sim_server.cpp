@@ -143,9 +143,15 @@ struct SimServer::Impl {
   // ---- presence: spawn, take over, refuse, offline
   void handle_presence() {
     auto samples = presence.take();
+    // in id order, so robots announced together spawn in the same order every run (determinism)
+    std::vector<std::size_t> order;
     for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (samples.info(i).valid_data) order.push_back(i);
+    }
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return samples[a].robot_id < samples[b].robot_id; });
+    for (std::size_t i : order) {
       const dds_sample_info_t& info = samples.info(i);
-      if (!info.valid_data) continue;
       const picket_msg_RobotPresence& p = samples[i];
       const PresenceVerdict v = registry.on_presence({p.robot_id, p.session, info.publication_handle});
       switch (v) {
@@ -495,11 +501,16 @@ struct SimServer::Impl {
       const auto frame_start = Clock::now();
       handle_presence();
       drain_commands();
-      apply_commands();
+      const bool lockstep = options.clock == ClockMode::kLockstep;
+      // realtime applies what arrived during the last frame; lockstep applies the answers to this one
+      if (!lockstep) apply_commands();
       publish_sensors();
       publish_truth();
       busy_s += seconds_since(frame_start);
-      if (options.clock == ClockMode::kLockstep) wait_for_answers();
+      if (lockstep) {
+        wait_for_answers();
+        apply_commands();
+      }
       const auto physics_start = Clock::now();
       for (long s = 0; s < steps_per_frame; ++s) {
         world.step();

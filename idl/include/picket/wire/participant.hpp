@@ -178,6 +178,10 @@ class Reader : public Entity {
       handles.resize(static_cast<std::size_t>(n) * 2);
     }
   }
+  // Also signals `waitset` (one shared by many readers) when data arrives.
+  void attach_to(dds_entity_t waitset, dds_attach_t cookie = 0) const {
+    check(dds_waitset_attach(waitset, condition_.handle(), cookie), "dds_waitset_attach", topic_.name());
+  }
   // The waitset this reader signals, to attach other conditions (shutdown) to.
   dds_entity_t waitset() const { return waitset_.handle(); }
   const std::string& topic_name() const { return topic_.name(); }
@@ -195,6 +199,19 @@ class Reader : public Entity {
   Topic<T> topic_;
   Entity condition_;
   Entity waitset_;
+};
+
+// a waitset shared by many readers (Reader::attach_to) and the shutdown guard
+class WaitSet : public Entity {
+ public:
+  explicit WaitSet(const Participant& participant) {
+    handle_ = check(dds_create_waitset(participant.handle()), "dds_create_waitset", "shared");
+  }
+  // Blocks until an attached condition triggers or `timeout` passes; the number triggered.
+  int wait(dds_duration_t timeout) const {
+    const dds_return_t n = dds_waitset_wait(handle_, nullptr, 0, timeout);
+    return n < 0 ? 0 : static_cast<int>(n);
+  }
 };
 
 }  // namespace picket::wire

@@ -1,0 +1,207 @@
+// picket-sim as a real process: spawn, duplicate refusal, offline and take-over, watchdog, command
+// gate, lockstep timeout, determinism
+#include <signal.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "sim_harness.hpp"
+
+using namespace picket::testing;
+using namespace std::chrono_literals;
+
+namespace {
+
+constexpr const char* kWorld = R"(
+name: sim_test
+arena: {size: [12, 8]}
+robots:
+  - {id: 1, start: {x: 2.0, y: 2.0, yaw_deg: 0}}
+  - {id: 2, start: {x: 2.0, y: 6.0, yaw_deg: 0}}
+spawn_points:
+  - {x: 6.0, y: 4.0, yaw_deg: 90}
+intruders:
+  - {name: blue, color: [20, 40, 230], start: {x: 9.0, y: 4.0, yaw_deg: 90},
+     motion: {kind: straight, heading_deg: 90, speed_m_s: 0.11, start_time_s: 0.5}}
+)";
+
+double speed(const SeenTruth& t, const std::string& body) {
+  const auto& v = t.bodies.at(body);
+  return std::hypot(v[3], v[4]);
+}
+
+}  // namespace
+
+TEST_CASE("a robot that announces itself is spawned at its scenario pose", "[sim][integration]") {
+  isolate_dds();
+  SimProcess sim(kWorld, {"--no-cameras"});
+  picket::wire::Participant participant;
+  Observer obs(participant);
+  FakeRobot robot(participant, 1, 1001);
+  robot.announce();
+  auto spawned = obs.wait_event(picket_msg_EVENT_SPAWNED, 1, 10s);
+  REQUIRE(spawned);
+  CHECK(spawned->session == 1001);
+  CHECK_THAT(spawned->detail, Catch::Contains("scenario pose"));
+  auto t = obs.wait_truth_time(spawned->sim_time_s + 0.2, 5s);
+  REQUIRE(t);
+  REQUIRE(t->bodies.count("robot_1") == 1);
+  CHECK(t->bodies.at("robot_1")[0] == Approx(2.0).margin(0.02));
+  CHECK(t->bodies.at("robot_1")[1] == Approx(2.0).margin(0.02));
+  // a robot the scenario does not name goes to the free spawn point
+  FakeRobot extra(participant, 7, 1007);
+  extra.announce();
+  auto spawned7 = obs.wait_event(picket_msg_EVENT_SPAWNED, 7, 10s);
+  REQUIRE(spawned7);
+  CHECK_THAT(spawned7->detail, Catch::Contains("spawn point"));
+  // and with the only spawn point taken, the next one is refused with the reason
+  FakeRobot third(participant, 8, 1008);
+  third.announce();
+  auto failed = obs.wait_event(picket_msg_EVENT_SPAWN_FAILED, 8, 10s);
+  REQUIRE(failed);
+  CHECK_THAT(failed->detail, Catch::Contains("spawn point"));
+}
+
+TEST_CASE("a second live process claiming an id in use is refused", "[sim][integration]") {
+  isolate_dds();
+  SimProcess sim(kWorld, {"--no-cameras"});
+  picket::wire::Participant participant;
+  picket::wire::Participant intruder_participant;  // a second process's writer, as far as DDS can tell
+  Observer obs(participant);
+  FakeRobot owner(participant, 1, 2001);
+  owner.announce();
+  REQUIRE(obs.wait_event(picket_msg_EVENT_SPAWNED, 1, 10s));
+  FakeRobot duplicate(intruder_participant, 1, 2002);
+  duplicate.announce();
+  auto refused = obs.wait_event(picket_msg_EVENT_DUPLICATE_REFUSED, 1, 10s);
+  REQUIRE(refused);
+  CHECK(refused->session == 2002);
+  CHECK_THAT(refused->detail, Catch::Contains("already driven"));
+  // the duplicate's commands never move the body
+  for (int i = 0; i < 20; ++i) {
+    duplicate.command(0, 5.0, 5.0);
+    std::this_thread::sleep_for(20ms);
+  }
+  auto t = obs.wait_truth_time(refused->sim_time_s + 0.5, 5s);
+  REQUIRE(t);
+  CHECK(speed(*t, "robot_1") < 0.02);
+}
+
+TEST_CASE("a killed robot goes offline, its body stays, a new process takes it over", "[sim][integration]") {
+  isolate_dds();
+  SimProcess sim(kWorld, {"--no-cameras"});
+  picket::wire::Participant participant;
+  Observer obs(participant);
+  {
+    ChildProcess responder({bin_path("picket-responder"), "--first", "2", "--robots", "1", "--left", "2.0",
+                            "--right", "2.0"});
+    auto spawned = obs.wait_event(picket_msg_EVENT_SPAWNED, 2, 10s);
+    REQUIRE(spawned);
+    auto moving = obs.wait_truth_time(spawned->sim_time_s + 1.5, 10s);
+    REQUIRE(moving);
+    CHECK(speed(*moving, "robot_2") > 0.1);
+    const auto killed_at = std::chrono::steady_clock::now();
+    responder.signal(SIGKILL);
+    auto offline = obs.wait_event(picket_msg_EVENT_OFFLINE, 2, 10s);
+    REQUIRE(offline);
+    const double noticed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+    CHECK(noticed_s < 2.5);
+  }
+  // the body stops and stays where it is
+  auto before = obs.wait_truth_time(obs.truths().back().sim_time_s + 1.0, 10s);
+  REQUIRE(before);
+  CHECK(speed(*before, "robot_2") < 0.02);
+  auto later = obs.wait_truth_time(before->sim_time_s + 1.0, 10s);
+  REQUIRE(later);
+  CHECK(later->bodies.at("robot_2")[0] == Approx(before->bodies.at("robot_2")[0]).margin(0.005));
+  ChildProcess again({bin_path("picket-responder"), "--first", "2", "--robots", "1", "--left", "-1.0",
+                      "--right", "-1.0"});
+  auto taken = obs.wait_event(picket_msg_EVENT_TAKEN_OVER, 2, 10s);
+  REQUIRE(taken);
+  auto driven = obs.wait_truth_time(taken->sim_time_s + 1.0, 10s);
+  REQUIRE(driven);
+  CHECK(speed(*driven, "robot_2") > 0.05);
+}
+
+TEST_CASE("the watchdog stops a robot whose commands stop; NaN rejected and clamp counted", "[sim][integration]") {
+  isolate_dds();
+  SimProcess sim(kWorld, {"--no-cameras"});
+  picket::wire::Participant participant;
+  Observer obs(participant);
+  FakeRobot robot(participant, 1, 3001);
+  robot.announce();
+  auto spawned = obs.wait_event(picket_msg_EVENT_SPAWNED, 1, 10s);
+  REQUIRE(spawned);
+  // drive for a second of commands, then go silent
+  const auto until = std::chrono::steady_clock::now() + 1s;
+  while (std::chrono::steady_clock::now() < until) {
+    robot.command(robot.newest_frame().value_or(0), 3.0, 3.0);
+    std::this_thread::sleep_for(30ms);
+  }
+  auto moving = obs.wait_truth_time(0.0, 1s);
+  REQUIRE(moving);
+  CHECK(speed(*moving, "robot_1") > 0.2);
+  auto stop = obs.wait_event(picket_msg_EVENT_WATCHDOG_STOP, 1, 5s);
+  REQUIRE(stop);
+  auto stopped = obs.wait_truth_time(stop->sim_time_s + 0.5, 5s);
+  REQUIRE(stopped);
+  CHECK(speed(*stopped, "robot_1") < 0.02);
+  CHECK(stopped->robots.at(1).watchdog_stopped);
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  robot.command(robot.newest_frame().value_or(0), nan, 1.0);
+  auto rejected = obs.wait_event(picket_msg_EVENT_COMMAND_REJECTED, 1, 5s);
+  REQUIRE(rejected);
+  robot.command(robot.newest_frame().value_or(0), 100.0, -100.0);
+  auto clamped = obs.wait_event(picket_msg_EVENT_COMMAND_CLAMPED, 1, 5s);
+  REQUIRE(clamped);
+  auto counted = obs.wait_truth_time(clamped->sim_time_s + 0.2, 5s);
+  REQUIRE(counted);
+  CHECK(counted->robots.at(1).commands_rejected == 1);
+  CHECK(counted->robots.at(1).commands_clamped == 1);
+  CHECK(counted->robots.at(1).left_rad_s == Approx(5.24));
+  CHECK(counted->robots.at(1).right_rad_s == Approx(-5.24));
+}
+
+TEST_CASE("lockstep waits for a silent robot only up to its timeout, then steps and says late",
+          "[sim][integration]") {
+  isolate_dds();
+  SimProcess sim(kWorld, {"--no-cameras", "--clock", "lockstep", "--lockstep-timeout", "0.3", "--wait-robots",
+                          "1"});
+  picket::wire::Participant participant;
+  Observer obs(participant);
+  FakeRobot robot(participant, 1, 4001);
+  robot.announce();
+  REQUIRE(obs.wait_event(picket_msg_EVENT_SPAWNED, 1, 10s));
+  const auto t0 = std::chrono::steady_clock::now();
+  auto late = obs.wait_event(picket_msg_EVENT_LATE, 1, 5s);
+  REQUIRE(late);
+  REQUIRE(obs.wait_truth_time(0.064 * 4, 10s));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // four frames each waited ~0.3 s for the answer that never came
+  CHECK(wall > 0.9);
+  CHECK(obs.truths().back().robots.at(1).frames_late >= 4);
+}
+
+TEST_CASE("two lockstep runs of the same scenario and robots give identical truth", "[sim][integration]") {
+  auto run_once = []() {
+    isolate_dds();
+    SimProcess sim(kWorld, {"--no-cameras", "--clock", "lockstep", "--wait-robots", "2", "--duration", "6"});
+    picket::wire::Participant participant;
+    Observer obs(participant);
+    ChildProcess responder({bin_path("picket-responder"), "--first", "1", "--robots", "2", "--left", "2.5",
+                            "--right", "3.0"});
+    REQUIRE(sim.process().wait(60s) == 0);
+    std::this_thread::sleep_for(200ms);
+    obs.poll();
+    return std::pair{obs.truth_hash(), obs.truths().size()};
+  };
+  const auto a = run_once();
+  const auto b = run_once();
+  const std::size_t frames = static_cast<std::size_t>(std::lround(6.0 / 0.064));
+  CHECK(a.second >= frames - 1);
+  CHECK(a.second == b.second);
+  CHECK(a.first == b.first);
+}
