@@ -1,0 +1,25 @@
+// one frame of the Pioneer 3-DX's eight front sonars, as the robot receives it
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace picket::robot {
+
+// so0..so7: so0..so3 are the left side, so4..so7 the right side (thesis Fig. 16-17 lines 73-104)
+inline constexpr std::size_t kSonarCount = 8;
+inline constexpr std::size_t kLeftSonarCount = 4;
+
+// sonar headings, degrees, positive to the left (so0 = +90 ... so7 = -90)
+inline constexpr std::array<double, kSonarCount> kSonarHeadingDeg{90.0, 50.0, 30.0, 10.0,
+                                                                  -10.0, -30.0, -50.0, -90.0};
+
+// ranges in metres, +inf when a sonar hears no echo
+struct SonarScan {
+  std::array<double, kSonarCount> range_m{};  // so0..so7; +inf = no echo
+  std::uint64_t frame{0};                     // simulator frame number
+  double sim_time_s{0.0};                     // simulator time of the frame
+};
+
+}  // namespace picket::robot

@@ -1,0 +1,47 @@
+// picket-robot's process shell: its own sonar and RGB-D in, its wheel command and claim out; the
+// decision itself is a pure Policy
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "picket/robot/policy.hpp"
+#include "picket/scenario/scenario.hpp"
+#include "picket/wire/waitset.hpp"
+
+namespace picket::robot {
+
+// how the process runs; defaults are the command line's
+struct NodeOptions {
+  std::uint32_t robot_id{0};                  // which robot this process drives
+  std::string policy{"thesis"};               // policy name for make_policy()
+  std::optional<scenario::Pose2> spawn_pose;  // a pose to ask the sim for
+  double frame_timeout_s{0.5};                // no frame for this long (wall): command zero
+  double startup_check_s{0.5};                // how long to look for a live owner of the same id
+};
+
+// exit statuses of the process
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitError = 1;
+inline constexpr int kExitDuplicate = 3;     // another live process already drives this id
+inline constexpr int kExitSpawnFailed = 4;   // the sim had no place for this robot
+
+class RobotNode {
+ public:
+  // Creates the DDS entities and announces the robot; throws with a message a user can act on.
+  RobotNode(NodeOptions options, std::unique_ptr<Policy> policy, wire::ShutdownSignal& shutdown);
+  ~RobotNode();
+  RobotNode(const RobotNode&) = delete;
+  RobotNode& operator=(const RobotNode&) = delete;
+
+  // Runs until a stop signal (then commands zero) or a refusal; returns the exit status.
+  int run();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace picket::robot

@@ -1,0 +1,52 @@
+// the robot policy's configuration: plain structs with the thesis's values as defaults, which an
+// optional YAML file overrides key by key
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "picket/robot/arithmetic_mean_navigation.hpp"
+#include "picket/robot/colour_segmenter.hpp"
+#include "picket/robot/pixel_balance_following.hpp"
+#include "picket/robot/wheel_command.hpp"
+
+namespace YAML {
+class Node;
+}
+
+namespace picket::robot {
+
+// everything a policy is built from; the defaults are the thesis's
+struct PolicyConfig {
+  DriveConfig drive;            // MAX_SPEED 5.24, cruise 0.5 MAX_SPEED, turns +-0.5 rad/s
+  NavigationConfig navigation;  // raw 1024 @ 0 m .. 0 @ 5 m, trigger 3.2 m, band 0.015 m, raw 700
+  FollowingConfig following;    // search below 10 px, stop above 3000 px, of a 32768-px image
+  PerceptionConfig perception;  // blue and green with the thesis's RGB thresholds, no masks
+};
+
+// a configuration value that is out of range; key() is its dotted path, e.g. "drive.cruise_fraction"
+class PolicyConfigError : public std::invalid_argument {
+ public:
+  // `key`: dotted path of the offending value; `message`: what is wrong, with the value
+  PolicyConfigError(std::string key, const std::string& message);
+  // dotted path of the offending value
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
+// Checks every value's range and the colour classes; throws PolicyConfigError naming the key.
+void validate(const PolicyConfig& config);
+
+// Overrides `config` with the keys of `root` (a map; null = nothing to change). Keys it does not
+// name keep their values; a colour_classes list replaces the whole list. An unknown key, a wrong
+// type or an out-of-range value throws std::runtime_error "<source>:<line>: <key>: <problem>".
+void apply_policy_yaml(const YAML::Node& root, PolicyConfig& config,
+                       std::string_view source = "<yaml>");
+
+// Defaults overridden by the YAML file at `path`; throws std::runtime_error naming the file.
+PolicyConfig load_policy_config(const std::string& path);
+
+}  // namespace picket::robot

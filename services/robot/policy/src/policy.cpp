@@ -1,0 +1,37 @@
+// the policy registry
+#include "picket/robot/policy.hpp"
+
+#include <stdexcept>
+
+#include "picket/robot/thesis_policy.hpp"
+
+namespace picket::robot {
+
+std::string_view to_string(Mode mode) {
+  switch (mode) {
+    case Mode::kNavigate:
+      return "navigate";
+    case Mode::kPursue:
+      return "pursue";
+    case Mode::kSearch:
+      return "search";
+    case Mode::kStop:
+      return "stop";
+  }
+  return "unknown";
+}
+
+std::vector<std::string> policy_names() { return {"thesis"}; }
+
+std::unique_ptr<Policy> make_policy(std::string_view name, const PolicyConfig& config) {
+  if (name == "thesis") {
+    return std::make_unique<ThesisPolicy>(config);
+  }
+  std::string valid;
+  for (const std::string& known : policy_names()) {
+    valid += (valid.empty() ? "" : ", ") + known;
+  }
+  throw std::invalid_argument("unknown policy '" + std::string(name) + "' (valid: " + valid + ")");
+}
+
+}  // namespace picket::robot
