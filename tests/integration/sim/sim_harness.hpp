@@ -2,7 +2,9 @@
 // that talk to it over real DDS
 #pragma once
 
+#include <array>
 #include <chrono>
+#include <memory>
 #include <cstdint>
 #include <map>
 #include <optional>
