@@ -1,0 +1,3 @@
+picket_add_test(NAME test_sensors
+  SOURCES test_sonar.cpp test_camera.cpp
+  LIBS picket_sensors)
