@@ -1,0 +1,86 @@
+// the monitor process: reads sim/truth, sim/events, fleet/claims (and, for the video, each robot's
+// sensors), feeds the pure metrics, keeps RUN_DIR/status.json fresh, and writes the report at the end
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "picket/monitor/mosaic.hpp"
+#include "picket/monitor/run_metrics.hpp"
+#include "picket/monitor/top_down.hpp"
+#include "picket/monitor/video_recorder.hpp"
+#include "picket/scenario/scenario.hpp"
+#include "picket/wire/participant.hpp"
+#include "picket/wire/waitset.hpp"
+
+namespace picket::monitor {
+
+// what the command line asks for
+struct MonitorOptions {
+  std::filesystem::path scenario_file;  // --scenario
+  std::filesystem::path out_dir;        // --out: the run folder
+  bool video{false};                    // --video: write topdown.mp4
+  double duration_s{0.0};               // --duration: stop after this much sim time (0: until the sim stops)
+  std::filesystem::path plot_script;    // --plot-script: scripts/plot_run.py
+  bool plots{true};                     // --no-plots turns this off
+  double idle_timeout_s{10.0};          // stop when no truth arrived for this long after some did
+};
+
+class MonitorNode {
+ public:
+  // Loads the scenario, creates the participant and readers; throws on a setup error.
+  MonitorNode(const MonitorOptions& options, wire::ShutdownSignal& shutdown);
+  ~MonitorNode();
+  MonitorNode(const MonitorNode&) = delete;
+  MonitorNode& operator=(const MonitorNode&) = delete;
+
+  // Watches until the sim stops, a signal arrives, --duration passes or truth stops; returns why.
+  std::string run();
+  // Writes metrics.json, timeseries.json, report.md, the plots and the video's end; false if a file
+  // could not be written.
+  bool finish(const std::string& end_reason);
+
+ private:
+  struct RobotSensors;
+
+  void drain_truth();
+  void drain_claims();
+  void drain_events();
+  void drain_sensors();
+  void ensure_sensor_readers(const TruthFrame& frame);
+  void render_video_frame();
+  void write_status(bool finished);
+  void log_progress();
+
+  MonitorOptions options_;
+  wire::ShutdownSignal& shutdown_;
+  scenario::Scenario scenario_;
+  RunMetrics metrics_;
+  std::chrono::steady_clock::time_point started_;
+
+  wire::Participant participant_;
+  wire::Reader<picket_msg_WorldTruth> truth_reader_;
+  wire::Reader<picket_msg_SimEvent> event_reader_;
+  wire::Reader<picket_msg_Claim> claim_reader_;
+  std::map<std::uint32_t, std::unique_ptr<RobotSensors>> sensors_;
+
+  std::optional<std::chrono::steady_clock::time_point> last_truth_at_;
+  std::optional<std::chrono::steady_clock::time_point> stopping_at_;
+  std::map<std::uint32_t, std::chrono::steady_clock::time_point> claim_at_;
+  std::uint64_t bad_samples_{0};
+
+  std::unique_ptr<VideoRecorder> video_;
+  std::unique_ptr<TopDownRenderer> top_down_;
+  std::map<std::uint32_t, std::array<float, 8>> sonar_;
+  std::map<std::uint32_t, CameraImage> images_;
+  std::string video_note_;
+  int video_errors_{0};
+};
+
+}  // namespace picket::monitor

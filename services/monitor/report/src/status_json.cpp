@@ -1,0 +1,42 @@
+#include "picket/monitor/status_json.hpp"
+
+#include <cmath>
+#include <set>
+#include <string>
+
+namespace picket::monitor {
+
+nlohmann::json status_json(const RunMetrics& m, const std::map<std::uint32_t, double>& claim_age_s,
+                           double written_unix, bool finished) {
+  nlohmann::json out = {{"written_unix", written_unix}, {"frames", m.frames()}, {"finished", finished}};
+  auto put = [](nlohmann::json& o, const char* key, double v) {
+    if (std::isfinite(v)) o[key] = v;
+  };
+  put(out, "sim_time_s", m.sim_time_s());
+  put(out, "rtf", m.rtf());
+  put(out, "coverage", m.coverage_so_far());
+  std::set<std::uint32_t> ids;
+  for (const auto& [id, r] : m.latest_robots()) ids.insert(id);
+  for (const auto& [id, c] : m.latest_claims()) ids.insert(id);
+  nlohmann::json robots = nlohmann::json::object();
+  for (const std::uint32_t id : ids) {
+    nlohmann::json r = nlohmann::json::object();
+    if (const auto s = m.latest_robots().find(id); s != m.latest_robots().end()) {
+      r["online"] = s->second.online;
+      r["frames_answered"] = s->second.frames_answered;
+      put(r, "latency_ms", s->second.last_latency_ms);
+    } else {
+      r["online"] = false;
+    }
+    if (const auto c = m.latest_claims().find(id); c != m.latest_claims().end()) {
+      r["mode"] = c->second.mode;
+      r["target"] = c->second.target;
+    }
+    if (const auto a = claim_age_s.find(id); a != claim_age_s.end()) put(r, "last_frame_age_s", a->second);
+    robots[std::to_string(id)] = r;
+  }
+  out["robots"] = robots;
+  return out;
+}
+
+}  // namespace picket::monitor

@@ -1,0 +1,124 @@
+#include "wire_convert.hpp"
+
+#include <cmath>
+
+namespace picket::monitor {
+namespace {
+
+constexpr double kNsPerS = 1e9;
+
+std::string str(const char* s) { return s == nullptr ? std::string() : std::string(s); }
+
+BodyKind to_kind(picket_msg_BodyKind k) {
+  switch (k) {
+    case picket_msg_BODY_ROBOT: return BodyKind::kRobot;
+    case picket_msg_BODY_INTRUDER: return BodyKind::kIntruder;
+    case picket_msg_BODY_OBSTACLE: return BodyKind::kObstacle;
+    case picket_msg_BODY_WALL: return BodyKind::kWall;
+  }
+  return BodyKind::kObstacle;
+}
+
+double seconds(std::int64_t ns) { return static_cast<double>(ns) / kNsPerS; }
+
+}  // namespace
+
+TruthFrame to_truth_frame(const picket_msg_WorldTruth& m) {
+  TruthFrame t;
+  t.frame = m.frame;
+  t.t_s = seconds(m.sim_time_ns);
+  t.wall_time_s = m.wall_time_s;
+  t.rtf = m.rtf;
+  t.bodies.reserve(m.bodies._length);
+  for (std::uint32_t i = 0; i < m.bodies._length; ++i) {
+    const picket_msg_BodyTruth& b = m.bodies._buffer[i];
+    t.bodies.push_back({str(b.name), to_kind(b.kind), b.robot_id, b.x_m, b.y_m, b.yaw_rad, b.vx_m_s, b.vy_m_s});
+  }
+  t.views.reserve(m.views._length);
+  for (std::uint32_t i = 0; i < m.views._length; ++i) {
+    const picket_msg_CameraTruth& v = m.views._buffer[i];
+    t.views.push_back({v.robot_id, str(v.intruder), v.pixels, static_cast<double>(v.distance_m)});
+  }
+  t.contacts.reserve(m.contacts._length);
+  for (std::uint32_t i = 0; i < m.contacts._length; ++i) {
+    t.contacts.push_back({str(m.contacts._buffer[i].a), str(m.contacts._buffer[i].b)});
+  }
+  t.robots.reserve(m.robots._length);
+  for (std::uint32_t i = 0; i < m.robots._length; ++i) {
+    const picket_msg_RobotTruth& r = m.robots._buffer[i];
+    RobotSample s;
+    s.robot_id = r.robot_id;
+    s.online = r.online;
+    s.session = r.session;
+    s.frames_published = r.frames_published;
+    s.frames_answered = r.frames_answered;
+    s.frames_late = r.frames_late;
+    s.last_answered_frame = r.last_answered_frame;
+    s.last_latency_ms = static_cast<double>(r.last_latency_ms);
+    s.commands_rejected = r.commands_rejected;
+    s.commands_clamped = r.commands_clamped;
+    s.watchdog_stopped = r.watchdog_stopped;
+    t.robots.push_back(s);
+  }
+  return t;
+}
+
+ClaimSample to_claim(const picket_msg_Claim& m) {
+  ClaimSample c;
+  c.robot_id = m.robot_id;
+  c.session = m.session;
+  c.frame = m.frame;
+  c.t_s = seconds(m.sim_time_ns);
+  c.mode = str(m.mode);
+  c.target = str(m.target);
+  c.target_distance_m = static_cast<double>(m.target_distance_m);
+  c.sightings.reserve(m.sightings._length);
+  for (std::uint32_t i = 0; i < m.sightings._length; ++i) {
+    const picket_msg_Sighting& s = m.sightings._buffer[i];
+    c.sightings.push_back({str(s.intruder), s.pixels_left, s.pixels_right, static_cast<double>(s.distance_m)});
+  }
+  return c;
+}
+
+std::string event_kind_name(picket_msg_EventKind kind) {
+  switch (kind) {
+    case picket_msg_EVENT_SIM_STARTED: return "sim_started";
+    case picket_msg_EVENT_SIM_STOPPING: return "sim_stopping";
+    case picket_msg_EVENT_SPAWNED: return "spawned";
+    case picket_msg_EVENT_TAKEN_OVER: return "taken_over";
+    case picket_msg_EVENT_OFFLINE: return "offline";
+    case picket_msg_EVENT_DUPLICATE_REFUSED: return "duplicate_refused";
+    case picket_msg_EVENT_SPAWN_FAILED: return "spawn_failed";
+    case picket_msg_EVENT_COLLISION: return "collision";
+    case picket_msg_EVENT_COMMAND_REJECTED: return "command_rejected";
+    case picket_msg_EVENT_COMMAND_CLAMPED: return "command_clamped";
+    case picket_msg_EVENT_WATCHDOG_STOP: return "watchdog_stop";
+    case picket_msg_EVENT_WATCHDOG_RESUME: return "watchdog_resume";
+    case picket_msg_EVENT_LATE: return "late";
+    case picket_msg_EVENT_OVERRIDE: return "override";
+  }
+  return "unknown_" + std::to_string(static_cast<int>(kind));
+}
+
+EventSample to_event(const picket_msg_SimEvent& m) {
+  return {m.seq, seconds(m.sim_time_ns), m.frame, event_kind_name(m.kind), m.robot_id, str(m.subject), str(m.detail)};
+}
+
+CameraImage to_camera_image(const picket_msg_RgbdFrame& m) {
+  CameraImage img;
+  img.frame = m.frame;
+  const std::size_t expected = static_cast<std::size_t>(m.intrinsics.width_px) * m.intrinsics.height_px * 3;
+  if (m.color_encoding != picket_msg_COLOR_RGB8 || expected == 0 || m.color._length < expected) return img;
+  img.width_px = m.intrinsics.width_px;
+  img.height_px = m.intrinsics.height_px;
+  img.rgb.assign(m.color._buffer, m.color._buffer + expected);
+  return img;
+}
+
+std::array<float, 8> to_sonar_ranges(const picket_msg_SonarScan& m) {
+  std::array<float, 8> out{};
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = m.range_m[i];
+  return out;
+}
+
+}  // namespace picket::monitor

@@ -1,0 +1,28 @@
+// wire samples (generated C structs) -> the monitor's plain structs
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "fleet.h"
+#include "picket/monitor/mosaic.hpp"
+#include "picket/monitor/truth_frame.hpp"
+#include "sensors.h"
+#include "sim.h"
+
+namespace picket::monitor {
+
+// A WorldTruth as a TruthFrame.
+TruthFrame to_truth_frame(const picket_msg_WorldTruth& msg);
+// A Claim as a ClaimSample.
+ClaimSample to_claim(const picket_msg_Claim& msg);
+// A SimEvent as an EventSample.
+EventSample to_event(const picket_msg_SimEvent& msg);
+// "sim_stopping" for EVENT_SIM_STOPPING, and so on.
+std::string event_kind_name(picket_msg_EventKind kind);
+// An RgbdFrame's colour image (empty when it is not RGB8 or its size does not add up).
+CameraImage to_camera_image(const picket_msg_RgbdFrame& msg);
+// A SonarScan's 8 ranges.
+std::array<float, 8> to_sonar_ranges(const picket_msg_SonarScan& msg);
+
+}  // namespace picket::monitor

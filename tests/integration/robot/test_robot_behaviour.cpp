@@ -1,0 +1,169 @@
+// real picket-robot processes against a real picket-sim in lockstep: the thesis's behaviours end to end
+#include <signal.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "sim_harness.hpp"
+
+using namespace picket::testing;
+using namespace std::chrono_literals;
+
+namespace {
+
+std::string scenario_path(const std::string& name) { return std::string(PICKET_SOURCE_DIR) + "/scenarios/" + name; }
+
+// every claim of every robot, by (robot, frame)
+struct ClaimLog {
+  explicit ClaimLog(const picket::wire::Participant& p)
+      : reader(p, std::string(picket::wire::kFleetClaimsTopic), picket::wire::Profile::kClaim) {}
+  void poll() {
+    auto s = reader.take(256);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (!s.info(i).valid_data) continue;
+      Entry e{s[i].frame, s[i].mode, s[i].target, s[i].target_distance_m, {}};
+      for (uint32_t k = 0; k < s[i].sightings._length; ++k) {
+        e.seen[s[i].sightings._buffer[k].intruder] = s[i].sightings._buffer[k].distance_m;
+      }
+      claims[s[i].robot_id][s[i].frame] = e;
+    }
+  }
+  struct Entry {
+    std::uint64_t frame;
+    std::string mode;
+    std::string target;
+    float target_distance_m;
+    std::map<std::string, float> seen;
+  };
+  picket::wire::Reader<picket_msg_Claim> reader;
+  std::map<std::uint32_t, std::map<std::uint64_t, Entry>> claims;
+};
+
+// a lockstep sim on a shipped scenario, its robots as real processes, polled until the sim ends
+struct LockstepRun {
+  LockstepRun(const std::string& scenario, std::vector<std::uint32_t> ids, double duration_s)
+      : tag(isolate_dds()), dir(make_temp_dir("picket-robot-test")), observer(participant), claims(participant) {
+    sim = std::make_unique<ChildProcess>(
+        std::vector<std::string>{bin_path("picket-sim"), "--scenario", scenario_path(scenario), "--clock",
+                                 "lockstep", "--wait-robots", std::to_string(ids.size()), "--duration",
+                                 std::to_string(duration_s)},
+        dir + "/sim.log");
+    for (std::uint32_t id : ids) {
+      robots.push_back(std::make_unique<ChildProcess>(
+          std::vector<std::string>{bin_path("picket-robot"), "--id", std::to_string(id)},
+          dir + "/robot" + std::to_string(id) + ".log"));
+    }
+  }
+  // polls truth and claims while the sim runs; true when it finished by itself
+  bool run_to_end(std::chrono::seconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+      observer.poll();
+      claims.poll();
+      if (auto st = sim->wait(5ms)) {
+        std::this_thread::sleep_for(200ms);
+        observer.poll();
+        claims.poll();
+        return *st == 0;
+      }
+    }
+    return false;
+  }
+  std::string tag;
+  std::string dir;
+  picket::wire::Participant participant;
+  Observer observer;
+  ClaimLog claims;
+  std::unique_ptr<ChildProcess> sim;
+  std::vector<std::unique_ptr<ChildProcess>> robots;
+};
+
+bool touches(const Observer& obs, const std::string& body) {
+  for (const SeenEvent& e : obs.events()) {
+    if (e.kind == picket_msg_EVENT_COLLISION && e.subject.find(body) != std::string::npos) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("corridor: the robot keeps to the centre line and never touches a wall", "[robot][integration]") {
+  LockstepRun run("corridor.yaml", {1}, 45.0);
+  REQUIRE(run.run_to_end(120s));
+  const auto& truths = run.observer.truths();
+  REQUIRE(truths.size() > 600);
+  // the corridor's inner faces are at y = 2.0 and y = 4.0: its centre line is y = 3.0
+  double worst = 0.0;
+  int inside = 0;
+  double max_x = 0.0;
+  for (const SeenTruth& t : truths) {
+    const auto& p = t.bodies.at("robot_1");
+    max_x = std::max(max_x, p[0]);
+    if (p[0] < 5.0 || p[0] > 13.5) continue;  // settled, and not yet out of the far end
+    ++inside;
+    worst = std::max(worst, std::abs(p[1] - 3.0));
+  }
+  INFO("samples inside " << inside << ", furthest x " << max_x << ", worst offset " << worst << " m");
+  CHECK(inside > 100);
+  CHECK(worst < 0.1);
+  CHECK_FALSE(touches(run.observer, "robot_1"));
+}
+
+TEST_CASE("open field: the robot finds the intruder, approaches it and stops at the standoff",
+          "[robot][integration]") {
+  LockstepRun run("open_field.yaml", {1}, 50.0);
+  REQUIRE(run.run_to_end(120s));
+  const auto& claims = run.claims.claims[1];
+  REQUIRE(!claims.empty());
+  bool followed = false;
+  for (const auto& [f, c] : claims) followed = followed || c.target == "blue";
+  CHECK(followed);
+  const SeenTruth& last = run.observer.truths().back();
+  const auto& r = last.bodies.at("robot_1");
+  const auto& b = last.bodies.at("blue");
+  const double gap = std::hypot(r[0] - b[0], r[1] - b[1]);
+  // the thesis holds 1.79-1.84 m (Table 4, centre to centre); its stop rule, scaled, gives ours
+  INFO("final distance robot -> intruder " << gap << " m, robot speed " << std::hypot(r[3], r[4]));
+  CHECK(gap > 1.2);
+  CHECK(gap < 2.4);
+  CHECK(std::hypot(r[3], r[4]) < 0.02);
+  CHECK_FALSE(touches(run.observer, "robot_1"));
+}
+
+TEST_CASE("thesis world: 4 robots cross the passage without a collision and choose the nearer intruder",
+          "[robot][integration]") {
+  LockstepRun run("thesis.yaml", {1, 2, 3, 4}, 60.0);
+  REQUIRE(run.run_to_end(300s));
+  for (std::uint32_t id = 1; id <= 4; ++id) {
+    const std::string name = "robot_" + std::to_string(id);
+    INFO(name);
+    CHECK_FALSE(touches(run.observer, name));
+    // out of the passage (it ends at x = 13)
+    CHECK(run.observer.truths().back().bodies.at(name)[0] > 13.0);
+  }
+  // every choice made while both intruders were in view picks the one the truth says is nearer
+  int compared = 0, agreed = 0;
+  std::map<std::uint64_t, const SeenTruth*> by_frame;
+  for (const SeenTruth& t : run.observer.truths()) by_frame[t.frame] = &t;
+  for (auto& [id, frames] : run.claims.claims) {
+    for (const auto& [f, c] : frames) {
+      if (c.target.empty() || c.seen.size() < 2 || by_frame.count(f) == 0) continue;
+      const SeenTruth& t = *by_frame[f];
+      const auto& r = t.bodies.at("robot_" + std::to_string(id));
+      auto dist = [&](const std::string& n) {
+        const auto& b = t.bodies.at(n);
+        return std::hypot(r[0] - b[0], r[1] - b[1]);
+      };
+      const double db = dist("blue"), dg = dist("green");
+      if (std::abs(db - dg) < 0.3) continue;  // too close to call from a depth image
+      ++compared;
+      if (c.target == (db < dg ? "blue" : "green")) ++agreed;
+    }
+  }
+  INFO("compared " << compared << " agreed " << agreed);
+  CHECK(compared > 20);
+  CHECK(agreed >= compared * 95 / 100);
+}
