@@ -1,5 +1,6 @@
 # picket_add_test(NAME name SOURCES ... LIBS ... [LABELS ...]): one Catch2 executable, its cases
-# registered with ctest one by one; every case runs with the project's loopback DDS config
+# registered with ctest one by one; every case runs with the project's loopback DDS config (one variable
+# only: catch_discover_tests splits a list at its semicolons; binaries are found through PICKET_BINARY_DIR)
 set(PICKET_DDS_CONFIG ${PROJECT_SOURCE_DIR}/idl/cyclonedds-loopback.xml)
 add_library(picket_catch_main STATIC ${PROJECT_SOURCE_DIR}/tests/catch_main.cpp)
 target_link_libraries(picket_catch_main PUBLIC Catch2::Catch2)
@@ -16,5 +17,5 @@ function(picket_add_test)
   endif()
   catch_discover_tests(${T_NAME}
     PROPERTIES LABELS "${T_LABELS}"
-    ENVIRONMENT "CYCLONEDDS_URI=file://${PICKET_DDS_CONFIG};PICKET_SOURCE_DIR=${PROJECT_SOURCE_DIR};PICKET_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
+    ENVIRONMENT "CYCLONEDDS_URI=file://${PICKET_DDS_CONFIG}")
 endfunction()

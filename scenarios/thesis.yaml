@@ -1,5 +1,5 @@
 # thesis.yaml: the world of the 2020 thesis (its 3.6 and 4.1), rebuilt.
-# Four Pioneers start in a staggered column at the west end of a 10 m passage (x 3..13, centred on
+# Four Pioneers start in single file at the west end of a 10 m passage (x 3..13, centred on
 # y = 8) whose obstacles leave left-to-right gaps from 1.2 m to 5.5 m, so the midpoint the robots
 # steer for moves along it; no obstacle touches the centre line. Beyond the exit lies an open area
 # where a blue and a green intruder stand 5..8.5 m from the exit, inside the camera's view of a robot
@@ -47,12 +47,12 @@ obstacles:
   - {name: open_pillar_east,   shape: cylinder, pose: {x: 25.5, y: 3.0},               radius_m: 0.4,    height_m: 1.5, color: [235, 235, 230]}
   - {name: open_bench_far,     shape: box,      pose: {x: 28.5, y: 8.0, yaw_deg: 90},  size: [2.0, 0.6], height_m: 0.7, color: [185, 155, 115]}
 
-# a staggered column at the entrance, all heading east into the passage
+# a single file on the passage's centre line at its entrance, 1 m apart, all heading east into it
 robots:
-  - {id: 1, start: {x: 2.5, y: 8.35, yaw_deg: 0}}
-  - {id: 2, start: {x: 2.0, y: 7.65, yaw_deg: 0}}
-  - {id: 3, start: {x: 1.3, y: 8.35, yaw_deg: 0}}
-  - {id: 4, start: {x: 0.8, y: 7.65, yaw_deg: 0}}
+  - {id: 1, start: {x: 3.4, y: 8.0, yaw_deg: 0}}
+  - {id: 2, start: {x: 2.4, y: 8.0, yaw_deg: 0}}
+  - {id: 3, start: {x: 1.4, y: 8.0, yaw_deg: 0}}
+  - {id: 4, start: {x: 0.6, y: 8.0, yaw_deg: 0}}
 
 # free places near the entrance for robots added later
 spawn_points:

@@ -7,7 +7,8 @@ namespace picket::wire {
 
 namespace {
 constexpr int32_t kSensorDepth = 1;
-constexpr int32_t kTruthDepth = 256;
+constexpr int32_t kTruthDepth = 2048;  // a 90 s run at 15.6 Hz fits: a busy monitor catches up
+constexpr int32_t kClaimDepth = 64;    // per robot: the monitor sees every claim even in fast lockstep
 constexpr int32_t kEventDepth = 1024;
 }  // namespace
 
@@ -39,7 +40,7 @@ Qos make_qos(Profile profile) {
       break;
     case Profile::kPresence:
     case Profile::kClaim:
-      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, profile == Profile::kClaim ? kClaimDepth : 1);
       dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
       dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, kLivelinessLease);
       break;

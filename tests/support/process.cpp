@@ -28,9 +28,9 @@ std::string make_temp_dir(const std::string& prefix) {
 }
 
 std::string bin_path(const std::string& name) {
+  // PICKET_BIN_DIR overrides the build tree the tests were built in
   const char* dir = std::getenv("PICKET_BIN_DIR");
-  if (dir == nullptr) throw std::runtime_error("PICKET_BIN_DIR is not set (run the tests through ctest)");
-  return std::string(dir) + "/" + name;
+  return std::string(dir != nullptr && *dir != '\0' ? dir : PICKET_DEFAULT_BIN_DIR) + "/" + name;
 }
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& log_file) {

@@ -17,7 +17,7 @@ std::string isolate_dds();
 // A unique empty temporary directory for one test.
 std::string make_temp_dir(const std::string& prefix);
 
-// Path of a built picket binary (PICKET_BIN_DIR/name).
+// Path of a built picket binary (the build tree's bin/, or PICKET_BIN_DIR/name).
 std::string bin_path(const std::string& name);
 
 // a child process; killed (SIGKILL) and reaped on destruction whatever happened

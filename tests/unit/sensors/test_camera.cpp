@@ -37,12 +37,12 @@ Scenario intruder_ahead() {
   return scenario;
 }
 
-const picket::sim::IntruderView& seen(const CameraView& view, const std::string& name) {
+picket::sim::IntruderView seen(const CameraView& view, const std::string& name) {
   for (const auto& v : view.intruders) {
     if (v.name == name) return v;
   }
   FAIL("no intruder " << name);
-  return view.intruders.front();
+  return {};
 }
 
 }  // namespace

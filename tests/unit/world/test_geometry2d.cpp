@@ -13,7 +13,7 @@ using picket::sim::Footprint;
 using picket::sim::Rect;
 using picket::sim::wrap_angle;
 
-TEST_CASE("angles wrap into [-pi, pi)", "[geometry]") {
+TEST_CASE("angles wrap into -pi up to but not including pi", "[geometry]") {
   CHECK(wrap_angle(0.5) == Approx(0.5));
   CHECK(wrap_angle(2.0 * std::numbers::pi + 0.5) == Approx(0.5));
   CHECK(wrap_angle(-2.0 * std::numbers::pi - 0.5) == Approx(-0.5));

@@ -50,12 +50,13 @@ struct NoOdeMessages {
   }
 };
 
-const BodyState& body_named(const std::vector<BodyState>& bodies, const std::string& name) {
+// a copy: callers pass the temporary that World::bodies() returns
+BodyState body_named(const std::vector<BodyState>& bodies, const std::string& name) {
   for (const BodyState& body : bodies) {
     if (body.name == name) return body;
   }
   FAIL("no body named " << name);
-  return bodies.front();
+  return {};
 }
 
 // drives robot 1 with constant wheel speeds, settles, then measures mean speed and turn rate

@@ -12,8 +12,8 @@ enum class Profile {
   kSensor,    // robot/<id>/sonar, robot/<id>/rgbd: reliable keep-last-1 (newest frame wins)
   kCommand,   // robot/<id>/wheels: reliable keep-last-1
   kPresence,  // fleet/robots: reliable, transient-local, liveliness automatic 1 s
-  kClaim,     // fleet/claims: reliable, transient-local keep-last-1, liveliness automatic 1 s
-  kTruth,     // sim/truth: reliable keep-last-256 (a slow monitor loses old samples, never blocks)
+  kClaim,     // fleet/claims: reliable, transient-local keep-last-64, liveliness automatic 1 s
+  kTruth,     // sim/truth: reliable keep-last-2048 (a slow monitor lags, loses only beyond that, never blocks)
   kEvent,     // sim/events: reliable, transient-local keep-last-1024 (late joiners see recent ones)
   kOverride,  // intruder/<name>/wheels: reliable keep-last-1, liveliness automatic 1 s
 };

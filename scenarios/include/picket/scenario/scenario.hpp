@@ -87,7 +87,7 @@ struct Intruder {
   IntruderMotion motion;           // scripted motion
   double length_m{0.45};           // body footprint along its heading
   double width_m{0.38};            // body footprint across
-  double height_m{0.55};           // body height (see docs/DECISIONS.md: gives the thesis's standoff)
+  double height_m{0.70};           // body height: makes the thesis stop rule fire at its ~1.8 m standoff (DECISIONS.md)
 };
 
 // scene lighting used by the camera renderer

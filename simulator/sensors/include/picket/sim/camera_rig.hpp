@@ -49,7 +49,7 @@ class CameraRig {
   // Rebuilds the scene and every robot's camera pose from the world; call once per camera frame.
   void update_scene();
   // Renders robot `robot_id`'s view of the last update_scene(); the reference stays valid until the
-  // next render of that robot. Calls for different robots may run on different threads.
+  // next render of that robot. Calls for different robots that exist may run on different threads.
   const CameraView& render(std::uint32_t robot_id);
 
   // The scene of the last update_scene().
