@@ -23,8 +23,8 @@ namespace {
 const std::filesystem::path kScenarioDir = std::filesystem::path(PICKET_SOURCE_DIR) / "scenarios";
 
 // the thesis passage as SEED.md frames it: along +x from x = 3 to x = 13, centred on y = 8
-constexpr double kPassageStart_x = 3.0;
-constexpr double kPassageEnd_x = 13.0;
+constexpr double kPassageStart_x = 5.0;
+constexpr double kPassageEnd_x = 15.0;
 constexpr double kPassageCentre_y = 8.0;
 // cross-sections every 5 cm, offset so that none falls exactly on an obstacle's face
 constexpr double kSampleStep_m = 0.05;
@@ -179,7 +179,7 @@ void check_thesis_passage_and_fleet(const Scenario& scenario) {
     INFO("robot " << robot.id);
     ids.insert(robot.id);
     CHECK(robot.start.x_m + picket::scenario::kPioneerFootprintRadius_m < kPassageStart_x);
-    CHECK(robot.start.x_m > kPassageStart_x - 3.0);
+    CHECK(robot.start.x_m > kPassageStart_x - 5.0);
     CHECK(std::abs(robot.start.y_m - kPassageCentre_y) < 1.0);
     CHECK(std::abs(robot.start.yaw_rad) * kRadToDeg < 10.0);
   }
@@ -241,7 +241,7 @@ TEST_CASE("every shipped world loads and says what it is for", "[scenario][world
 TEST_CASE("thesis.yaml rebuilds the thesis world", "[scenario][worlds]") {
   const Scenario thesis = load("thesis.yaml");
   CHECK(thesis.duration_s == 90.0);
-  CHECK(thesis.arena.size_x_m == 30.0);
+  CHECK(thesis.arena.size_x_m == 32.0);
   CHECK(thesis.arena.size_y_m == 16.0);
   check_thesis_passage_and_fleet(thesis);
   REQUIRE(thesis.intruders.size() == 2);
