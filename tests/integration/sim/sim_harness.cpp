@@ -40,6 +40,14 @@ void Observer::poll() {
       t.bodies[bt.name] = {bt.x_m, bt.y_m, bt.yaw_rad, bt.vx_m_s, bt.vy_m_s};
     }
     for (uint32_t r = 0; r < s[i].robots._length; ++r) t.robots[s[i].robots._buffer[r].robot_id] = s[i].robots._buffer[r];
+    for (uint32_t c = 0; c < s[i].contacts._length; ++c) {
+      t.contacts.emplace_back(s[i].contacts._buffer[c].a, s[i].contacts._buffer[c].b);
+    }
+    for (uint32_t v = 0; v < s[i].views._length; ++v) {
+      const picket_msg_CameraTruth& ct = s[i].views._buffer[v];
+      t.views.emplace_back(ct.robot_id, ct.intruder, ct.pixels);
+    }
+    t.rtf = s[i].rtf;
     truths_.push_back(std::move(t));
   }
 }

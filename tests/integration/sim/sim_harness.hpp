@@ -9,6 +9,8 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "picket/wire/participant.hpp"
@@ -45,6 +47,9 @@ struct SeenTruth {
   double sim_time_s{0};
   std::map<std::string, std::array<double, 5>> bodies;  // name -> x, y, yaw, vx, vy
   std::map<std::uint32_t, picket_msg_RobotTruth> robots;
+  std::vector<std::pair<std::string, std::string>> contacts;             // touching pairs
+  std::vector<std::tuple<std::uint32_t, std::string, std::uint32_t>> views;  // robot, intruder, pixels
+  double rtf{0};
 };
 
 // watches sim/truth and sim/events
