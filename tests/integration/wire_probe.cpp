@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <set>
 #include <string>
 #include <thread>
@@ -18,10 +19,39 @@ namespace wire = picket::wire;
 
 namespace {
 
-int publish_rgbd(int frames, double hz, int width, int height) {
+std::int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// the sensor profile, or the same made best-effort (for the loss measurement in scripts/bench_loss)
+wire::Qos frame_qos(bool best_effort) {
+  wire::Qos qos = wire::make_qos(wire::Profile::kSensor);
+  if (best_effort) dds_qset_reliability(qos.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
+  return qos;
+}
+
+bool wait_matched(dds_entity_t writer, std::chrono::seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    dds_publication_matched_status_t st{};
+    dds_get_publication_matched_status(writer, &st);
+    if (st.current_count > 0) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    dds_sleepfor(DDS_MSECS(10));
+  }
+}
+
+int publish_rgbd(int frames, double hz, int width, int height, bool best_effort) {
   wire::Participant participant;
-  wire::Writer<picket_msg_RgbdFrame> writer(participant, wire::rgbd_topic(1), wire::Profile::kSensor);
-  if (!writer.wait_for_readers(1, std::chrono::seconds(10))) {
+  const wire::Qos qos = frame_qos(best_effort);
+  wire::Entity topic(wire::check(dds_create_topic(participant.handle(), &picket_msg_RgbdFrame_desc, "robot/1/rgbd",
+                                                  qos.get(), nullptr),
+                                 "dds_create_topic", "robot/1/rgbd"));
+  wire::Entity writer(
+      wire::check(dds_create_writer(participant.handle(), topic.handle(), qos.get(), nullptr), "dds_create_writer",
+                  "robot/1/rgbd"));
+  if (!wait_matched(writer.handle(), std::chrono::seconds(10))) {
     std::fprintf(stderr, "no reader matched\n");
     return 2;
   }
@@ -34,19 +64,52 @@ int publish_rgbd(int frames, double hz, int width, int height) {
     picket_msg_RgbdFrame f{};
     f.robot_id = 1;
     f.frame = static_cast<std::uint64_t>(k);
-    f.sim_time_ns = static_cast<int64_t>(k) * 64'000'000;
+    f.sim_time_ns = now_ns();  // the send time, so the receiver can measure latency
     f.intrinsics.width_px = static_cast<uint16_t>(width);
     f.intrinsics.height_px = static_cast<uint16_t>(height);
     f.color._buffer = color.data();
     f.color._length = f.color._maximum = static_cast<uint32_t>(color.size());
     f.depth_mm._buffer = depth.data();
     f.depth_mm._length = f.depth_mm._maximum = static_cast<uint32_t>(depth.size());
-    if (!writer.write(f)) std::fprintf(stderr, "write %d failed\n", k);
+    if (dds_write(writer.handle(), &f) < 0) std::fprintf(stderr, "write %d failed\n", k);
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
     std::this_thread::sleep_until(next);
   }
   // let reliable retransmits finish before the participant goes
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  return 0;
+}
+
+int subscribe_rgbd(int frames, double timeout_s, bool best_effort) {
+  wire::Participant participant;
+  const wire::Qos qos = frame_qos(best_effort);
+  wire::Entity topic(wire::check(dds_create_topic(participant.handle(), &picket_msg_RgbdFrame_desc, "robot/1/rgbd",
+                                                  qos.get(), nullptr),
+                                 "dds_create_topic", "robot/1/rgbd"));
+  wire::Entity reader(
+      wire::check(dds_create_reader(participant.handle(), topic.handle(), qos.get(), nullptr), "dds_create_reader",
+                  "robot/1/rgbd"));
+  std::set<std::uint64_t> got;
+  std::vector<double> latency_ms;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  std::vector<void*> ptrs(16, nullptr);
+  std::vector<dds_sample_info_t> infos(16);
+  while (std::chrono::steady_clock::now() < deadline && static_cast<int>(got.size()) < frames) {
+    const dds_return_t n = dds_take(reader.handle(), ptrs.data(), infos.data(), 16, 16);
+    for (dds_return_t i = 0; i < n; ++i) {
+      if (!infos[static_cast<std::size_t>(i)].valid_data) continue;
+      const auto* f = static_cast<const picket_msg_RgbdFrame*>(ptrs[static_cast<std::size_t>(i)]);
+      got.insert(f->frame);
+      latency_ms.push_back(static_cast<double>(now_ns() - f->sim_time_ns) / 1e6);
+    }
+    if (n > 0) dds_return_loan(reader.handle(), ptrs.data(), n);
+    dds_sleepfor(DDS_MSECS(1));
+  }
+  std::sort(latency_ms.begin(), latency_ms.end());
+  auto pct = [&](double q) {
+    return latency_ms.empty() ? 0.0 : latency_ms[static_cast<std::size_t>(q * static_cast<double>(latency_ms.size() - 1))];
+  };
+  std::printf("received %zu of %d  latency p50 %.2f ms  p99 %.2f ms\n", got.size(), frames, pct(0.5), pct(0.99));
   return 0;
 }
 
@@ -92,16 +155,21 @@ int presence(std::uint32_t id, std::size_t expect, double timeout_s, bool hold) 
 int main(int argc, char** argv) {
   try {
     const std::string mode = argc > 1 ? argv[1] : "";
-    if (mode == "rgbd-pub" && argc == 6) {
-      return publish_rgbd(std::stoi(argv[2]), std::stod(argv[3]), std::stoi(argv[4]), std::stoi(argv[5]));
+    const bool best_effort = std::string(argv[argc - 1]) == "best-effort";
+    const int args = argc - (best_effort ? 1 : 0);
+    if (mode == "rgbd-pub" && args == 6) {
+      return publish_rgbd(std::stoi(argv[2]), std::stod(argv[3]), std::stoi(argv[4]), std::stoi(argv[5]),
+                          best_effort);
     }
+    if (mode == "rgbd-sub" && args == 4) return subscribe_rgbd(std::stoi(argv[2]), std::stod(argv[3]), best_effort);
     if (mode == "presence" && argc == 5) {
       return presence(static_cast<std::uint32_t>(std::stoul(argv[2])), std::stoul(argv[3]), std::stod(argv[4]),
                       false);
     }
     if (mode == "hold" && argc == 3) return presence(static_cast<std::uint32_t>(std::stoul(argv[2])), 0, 0, true);
     std::fprintf(stderr,
-                 "usage: picket-wire-probe rgbd-pub FRAMES HZ W H | presence ID EXPECT TIMEOUT_S | hold ID\n");
+                 "usage: picket-wire-probe rgbd-pub FRAMES HZ W H [best-effort] | rgbd-sub FRAMES TIMEOUT_S [best-effort]\n"
+                 "       | presence ID EXPECT TIMEOUT_S | hold ID\n");
     return 64;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "picket-wire-probe: %s\n", e.what());
