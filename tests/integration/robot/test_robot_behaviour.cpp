@@ -167,3 +167,52 @@ TEST_CASE("thesis world: 4 robots cross the passage without a collision and choo
   CHECK(compared > 20);
   CHECK(agreed >= compared * 95 / 100);
 }
+
+TEST_CASE("robot process: a duplicate id exits non-zero, a lost sim is waited for, SIGTERM stops at zero",
+          "[robot][integration]") {
+  isolate_dds();
+  const std::string dir = make_temp_dir("picket-robot-life");
+  picket::wire::Participant participant;
+  Observer obs(participant);
+  picket::wire::Reader<picket_msg_WheelCommand> wheels(participant, picket::wire::wheels_topic(1),
+                                                       picket::wire::Profile::kCommand);
+  const std::vector<std::string> sim_argv{bin_path("picket-sim"), "--scenario", scenario_path("open_field.yaml")};
+  auto sim = std::make_unique<ChildProcess>(sim_argv, dir + "/sim1.log");
+  ChildProcess robot({bin_path("picket-robot"), "--id", "1"}, dir + "/robot.log");
+  REQUIRE(obs.wait_event(picket_msg_EVENT_SPAWNED, 1, 10s));
+
+  ChildProcess second({bin_path("picket-robot"), "--id", "1"}, dir + "/second.log");
+  CHECK(second.wait(10s) == 3);
+  CHECK_THAT(read_file(dir + "/second.log"), Catch::Contains("already live"));
+  CHECK(robot.running());
+
+  // the simulator dies: the robot stops, says so once, and waits
+  sim->signal(SIGKILL);
+  sim->wait(5s);
+  std::this_thread::sleep_for(1500ms);
+  CHECK(robot.running());
+  CHECK_THAT(read_file(dir + "/robot.log"), Catch::Contains("no sensor frame"));
+  // a new simulator: the robot's presence (transient-local) reaches it and the robot drives again
+  sim = std::make_unique<ChildProcess>(sim_argv, dir + "/sim2.log");
+  const auto respawn_deadline = std::chrono::steady_clock::now() + 15s;
+  bool resumed = false;
+  while (!resumed && std::chrono::steady_clock::now() < respawn_deadline) {
+    std::this_thread::sleep_for(100ms);
+    resumed = read_file(dir + "/robot.log").find("frames are back") != std::string::npos;
+  }
+  CHECK(resumed);
+
+  // SIGTERM: a zero command, then exit 0
+  robot.signal(SIGTERM);
+  CHECK(robot.wait(5s) == 0);
+  CHECK_THAT(read_file(dir + "/robot.log"), Catch::Contains("sent a zero command"));
+  bool zero = false;
+  for (int i = 0; i < 50 && !zero; ++i) {
+    auto s = wheels.take();
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      if (s.info(k).valid_data) zero = s[k].left_rad_s == 0.0 && s[k].right_rad_s == 0.0;
+    }
+    std::this_thread::sleep_for(20ms);
+  }
+  CHECK(zero);
+}
