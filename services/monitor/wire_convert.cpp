@@ -72,6 +72,7 @@ ClaimSample to_claim(const picket_msg_Claim& m) {
   c.mode = str(m.mode);
   c.target = str(m.target);
   c.target_distance_m = static_cast<double>(m.target_distance_m);
+  c.decision_us = static_cast<double>(m.decision_us);
   c.sightings.reserve(m.sightings._length);
   for (std::uint32_t i = 0; i < m.sightings._length; ++i) {
     const picket_msg_Sighting& s = m.sightings._buffer[i];

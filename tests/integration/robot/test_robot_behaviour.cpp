@@ -135,14 +135,14 @@ TEST_CASE("open field: the robot finds the intruder, approaches it and stops at 
 
 TEST_CASE("thesis world: 4 robots cross the passage without a collision and choose the nearer intruder",
           "[robot][integration]") {
-  LockstepRun run("thesis.yaml", {1, 2, 3, 4}, 60.0);
+  LockstepRun run("thesis.yaml", {1, 2, 3, 4}, 66.0);
   REQUIRE(run.run_to_end(300s));
   for (std::uint32_t id = 1; id <= 4; ++id) {
     const std::string name = "robot_" + std::to_string(id);
     INFO(name);
     CHECK_FALSE(touches(run.observer, name));
-    // out of the passage (it ends at x = 13)
-    CHECK(run.observer.truths().back().bodies.at(name)[0] > 13.0);
+    // out of the passage (it ends at x = 15)
+    CHECK(run.observer.truths().back().bodies.at(name)[0] > 15.0);
   }
   // every choice made while both intruders were in view picks the one the truth says is nearer
   int compared = 0, agreed = 0;

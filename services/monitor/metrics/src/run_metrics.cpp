@@ -366,6 +366,7 @@ void RunMetrics::add_claim(const ClaimSample& c) {
   auto& latest = latest_claims_[c.robot_id];
   if (latest.session != c.session || c.frame >= latest.frame || latest.mode.empty()) latest = c;
   ++claim_counts_[c.robot_id];
+  if (std::isfinite(c.decision_us)) decision_us_.push_back(c.decision_us);
   ++mode_counts_[c.robot_id][c.mode];
   if (!last_frame_ || c.frame > *last_frame_) {
     pending_claims_.push_back(c);
@@ -557,6 +558,7 @@ RunSummary RunMetrics::summary() const {
     ++out.selection.unmatched;
   }
   out.latency = latency_of(all_latency);
+  out.decision_us = latency_of(decision_us_);
 
   // Table 4: per intruder, from when it starts moving (or is first followed)
   for (const auto& name : intruder_names_) {

@@ -168,6 +168,7 @@ json metrics_json(const RunSummary& s, const RunMetrics& m) {
                  {"modes", r.modes}};
   }
   out["latency_ms"] = lat;
+  out["decision_us"] = latency_json(s.decision_us);
   out["centering"] = centering;
   out["selection_agreement"] = sel;
   out["follow"] = follow;

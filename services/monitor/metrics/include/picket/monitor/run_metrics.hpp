@@ -243,6 +243,7 @@ struct RunSummary {
   double followed_mean{kNaN};                          // mean followed_fraction over intruders
   std::map<std::uint32_t, RobotSummary> robots;
   LatencyStats latency;                                // over all robots
+  LatencyStats decision_us;                            // robots' own decision time per claim (microseconds)
   SelectionCounts selection;                           // over all robots
   std::map<std::string, std::size_t> event_counts;     // per event kind
   std::vector<FollowTable> follow_tables;              // one per followed intruder
@@ -348,6 +349,7 @@ class RunMetrics {
   std::map<std::uint32_t, std::set<std::uint64_t>> sessions_;
   std::map<std::uint32_t, std::size_t> watchdog_frames_;
   std::map<std::uint32_t, std::vector<double>> latency_samples_;
+  std::vector<double> decision_us_;  // every claim's decision time
   std::map<std::uint32_t, std::uint64_t> latency_last_frame_;
 
   std::vector<EventSample> events_;

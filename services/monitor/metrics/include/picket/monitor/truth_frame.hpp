@@ -88,6 +88,7 @@ struct ClaimSample {
   std::string target;                    // intruder followed; empty for none
   double target_distance_m{kNaN};        // the robot's distance estimate to it
   std::vector<SightingSample> sightings; // every intruder it sees
+  double decision_us{kNaN};              // time the robot spent deciding
 };
 
 // one simulator event
