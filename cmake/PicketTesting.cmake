@@ -6,7 +6,7 @@ add_library(picket_catch_main STATIC ${PROJECT_SOURCE_DIR}/tests/catch_main.cpp)
 target_link_libraries(picket_catch_main PUBLIC Catch2::Catch2)
 
 function(picket_add_test)
-  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE picket_catch_main ${T_LIBS})
   picket_add_flags(${T_NAME})
@@ -15,7 +15,12 @@ function(picket_add_test)
   if(NOT T_LABELS)
     set(T_LABELS unit)
   endif()
+  # SERIAL: whole fleets of processes with timing checks run alone, not beside another test
+  set(serial FALSE)
+  if(T_SERIAL)
+    set(serial TRUE)
+  endif()
   catch_discover_tests(${T_NAME}
-    PROPERTIES LABELS "${T_LABELS}"
+    PROPERTIES LABELS "${T_LABELS}" RUN_SERIAL ${serial}
     ENVIRONMENT "CYCLONEDDS_URI=file://${PICKET_DDS_CONFIG}")
 endfunction()

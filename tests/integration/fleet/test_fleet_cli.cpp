@@ -104,8 +104,9 @@ TEST_CASE("picket up, add, kill -9, status and down do what they say", "[fleet][
   ::setenv("PICKET_DDS_TAG", procs["meta"]["dds_tag"].get<std::string>().c_str(), 1);
   picket::wire::Participant participant;
   Observer obs(participant);
-  const auto added_at = std::chrono::steady_clock::now();
   auto [rc3, out3] = run_cli(runs, {"add"});
+  // from the moment the robot process exists (the CLI's own start-up is not the robot's)
+  const auto added_at = std::chrono::steady_clock::now();
   INFO(out3);
   REQUIRE(rc3 == 0);
   CHECK_THAT(out3, Catch::Contains("robot 5 started"));
@@ -122,9 +123,9 @@ TEST_CASE("picket up, add, kill -9, status and down do what they say", "[fleet][
     }
     std::this_thread::sleep_for(10ms);
   }
-  INFO("robot 5 driving after " << driving_after_s << " s (including the CLI's own start)");
+  INFO("robot 5 driving " << driving_after_s << " s after its process started");
   CHECK(driving_after_s > 0.0);
-  CHECK(driving_after_s < 1.5);
+  CHECK(driving_after_s < 1.2);
 
   // kill -9 robot 2: its process is gone, its body offline, the others untouched
   auto [rc4, out4] = run_cli(runs, {"kill", "2", "--signal", "KILL"});
@@ -170,14 +171,15 @@ TEST_CASE("a short lockstep run writes every report file, and its metrics agree 
           "[fleet][integration]") {
   const std::string runs = make_temp_dir("picket-report-test");
   FleetGuard guard{runs};
+  // listen on the fleet's tag before it exists, so the check sees every truth frame the monitor sees
+  isolate_dds();
+  picket::wire::Participant participant;
+  Observer obs(participant);
   auto [rc, out] = run_cli(runs, {"up", "--scenario", "thesis", "--clock", "lockstep", "--duration", "20"});
   INFO(out);
   REQUIRE(rc == 0);
   const std::string run = current_run(runs);
   const json procs = read_json(run + "/procs.json");
-  ::setenv("PICKET_DDS_TAG", procs["meta"]["dds_tag"].get<std::string>().c_str(), 1);
-  picket::wire::Participant participant;
-  Observer obs(participant);
   const auto deadline = std::chrono::steady_clock::now() + 240s;
   struct stat sb {};
   while (std::chrono::steady_clock::now() < deadline && ::stat((run + "/report.md").c_str(), &sb) != 0) {
@@ -206,6 +208,7 @@ TEST_CASE("a short lockstep run writes every report file, and its metrics agree 
   REQUIRE(m["latency_ms"].contains("p99"));
   const auto& truths = obs.truths();
   REQUIRE(truths.size() > 250);
+  CHECK(truths.front().frame == 0);
 
   // collisions: contact episodes with a robot, from the truth's contact lists
   std::set<std::pair<std::string, std::string>> previous;

@@ -51,6 +51,7 @@ struct LockstepRun {
                                  "lockstep", "--wait-robots", std::to_string(ids.size()), "--duration",
                                  std::to_string(duration_s)},
         dir + "/sim.log");
+    REQUIRE(observer.wait_matched(10s));
     for (std::uint32_t id : ids) {
       robots.push_back(std::make_unique<ChildProcess>(
           std::vector<std::string>{bin_path("picket-robot"), "--id", std::to_string(id)},

@@ -77,6 +77,15 @@ std::optional<SeenTruth> Observer::wait_truth_time(double t_s, std::chrono::mill
   }
 }
 
+bool Observer::wait_matched(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (truth_.matched_publications().empty()) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
 std::uint64_t Observer::truth_hash() const {
   std::uint64_t h = 1469598103934665603ULL;
   auto mix = [&h](const void* p, std::size_t n) {

@@ -65,6 +65,8 @@ class Observer {
   std::optional<SeenTruth> wait_truth_time(double t_s, std::chrono::milliseconds timeout);
   const std::vector<SeenEvent>& events() const { return events_; }
   const std::vector<SeenTruth>& truths() const { return truths_; }
+  // Waits until the sim's truth writer is matched (so no frame is published before we listen).
+  bool wait_matched(std::chrono::milliseconds timeout);
   // FNV-1a over every body pose of every truth sample, in frame order.
   std::uint64_t truth_hash() const;
 

@@ -191,6 +191,7 @@ TEST_CASE("two lockstep runs of the same scenario and robots give identical trut
     SimProcess sim(kWorld, {"--no-cameras", "--clock", "lockstep", "--wait-robots", "2", "--duration", "6"});
     picket::wire::Participant participant;
     Observer obs(participant);
+    REQUIRE(obs.wait_matched(10s));
     ChildProcess responder({bin_path("picket-responder"), "--first", "1", "--robots", "2", "--left", "2.5",
                             "--right", "3.0"});
     REQUIRE(sim.process().wait(60s) == 0);
@@ -201,7 +202,7 @@ TEST_CASE("two lockstep runs of the same scenario and robots give identical trut
   const auto a = run_once();
   const auto b = run_once();
   const std::size_t frames = static_cast<std::size_t>(std::lround(6.0 / 0.064));
-  CHECK(a.second >= frames - 1);
+  CHECK(a.second >= frames);
   CHECK(a.second == b.second);
   CHECK(a.first == b.first);
 }

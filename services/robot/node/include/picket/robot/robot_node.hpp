@@ -19,7 +19,7 @@ struct NodeOptions {
   std::string policy{"thesis"};               // policy name for make_policy()
   std::optional<scenario::Pose2> spawn_pose;  // a pose to ask the sim for
   double frame_timeout_s{0.5};                // no frame for this long (wall): command zero
-  double startup_check_s{0.3};                // how long to look for a live owner of the same id
+  double startup_check_s{0.2};                // how long to look for a live owner of the same id
 };
 
 // exit statuses of the process
