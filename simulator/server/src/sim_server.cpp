@@ -73,7 +73,8 @@ struct RobotLink {
   wire::Writer<picket_msg_RgbdFrame> rgbd;
   wire::Reader<picket_msg_WheelCommand> wheels;
   WheelWatchdog watchdog;
-  std::deque<std::pair<std::uint64_t, Clock::time_point>> published;  // frame -> wall time sent
+  // frame -> when it was sent (dds_time, the machine's clock, comparable to a sample's source timestamp)
+  std::deque<std::pair<std::uint64_t, dds_time_t>> published;
   std::uint64_t frames_published{0};
   std::uint64_t frames_answered{0};
   std::uint64_t frames_late{0};
@@ -223,7 +224,6 @@ struct SimServer::Impl {
   // ---- commands: gate, watchdog, latency
   void drain_commands() {
     const double now_s = world.time_s();
-    const auto now_wall = Clock::now();
     for (auto& [id, link_ptr] : links) {
       RobotLink& link = *link_ptr;
       auto samples = link.wheels.take();
@@ -231,6 +231,7 @@ struct SimServer::Impl {
       for (std::size_t i = 0; i < samples.size(); ++i) {
         if (!samples.info(i).valid_data) continue;
         const picket_msg_WheelCommand& c = samples[i];
+        const dds_time_t sent_at = samples.info(i).source_timestamp;
         // only the owning process steers the body
         if (rec == nullptr || !rec->online || c.session != rec->session) continue;
         const GatedCommand g = gate_command(c.left_rad_s, c.right_rad_s, scenario.physics.max_wheel_speed_rad_s);
@@ -256,9 +257,11 @@ struct SimServer::Impl {
           link.last_answered_frame = c.answers_frame;
           link.answered_any = true;
           ++link.frames_answered;
+          // sensor-to-command: our publish time to the robot's write time (one machine, one clock), so
+          // the figure is the robot's and the wire's, not how long this loop took to look
           for (const auto& [f, t] : link.published) {
             if (f == c.answers_frame) {
-              link.last_latency_ms = static_cast<float>(std::chrono::duration<double, std::milli>(now_wall - t).count());
+              link.last_latency_ms = static_cast<float>(static_cast<double>(sent_at - t) / 1e6);
               break;
             }
           }
@@ -306,20 +309,22 @@ struct SimServer::Impl {
   }
 
   // ---- sensors for frame k
+  // sense and publish robot by robot: a robot decides while the next one's frame renders, which spreads
+  // the robots' wake-ups over the frame (measured: publishing all frames in one burst doubled p99 latency)
   void publish_sensors() {
     const std::vector<std::uint32_t> online = registry.online_ids();
     const bool camera_frame = cameras_on && frame % static_cast<std::uint64_t>(camera_every) == 0;
     const std::int64_t t_ns = to_ns(world.time_s());
     views.clear();
     if (cameras_on) camera.update_scene();
-    for (std::uint32_t id : online) {
+    const render::CameraModel& m = camera.model();
+    const picket_msg_CameraIntrinsics intrinsics{
+        static_cast<uint16_t>(m.width_px), static_cast<uint16_t>(m.height_px), static_cast<float>(m.fx()),
+        static_cast<float>(m.fy()), static_cast<float>(m.cx()), static_cast<float>(m.cy()),
+        static_cast<float>(m.min_range_m), static_cast<float>(m.max_range_m)};
+    for (const std::uint32_t id : online) {
       RobotLink& link = *links.at(id);
-      const auto ranges = sonar.scan(id);
-      picket_msg_SonarScan s{};
-      s.robot_id = id;
-      s.frame = frame;
-      s.sim_time_ns = t_ns;
-      for (std::size_t i = 0; i < ranges.size(); ++i) s.range_m[i] = static_cast<float>(ranges[i]);
+      const SonarScan ranges = sonar.scan(id);
       if (camera_frame) {
         const CameraView& view = camera.render(id);
         for (const auto& v : view.intruders) {
@@ -329,25 +334,25 @@ struct SimServer::Impl {
         f.robot_id = id;
         f.frame = frame;
         f.sim_time_ns = t_ns;
-        const render::CameraModel& m = camera.model();
-        f.intrinsics = {static_cast<uint16_t>(m.width_px), static_cast<uint16_t>(m.height_px),
-                        static_cast<float>(m.fx()), static_cast<float>(m.fy()), static_cast<float>(m.cx()),
-                        static_cast<float>(m.cy()), static_cast<float>(m.min_range_m),
-                        static_cast<float>(m.max_range_m)};
+        f.intrinsics = intrinsics;
         f.color_encoding = picket_msg_COLOR_RGB8;
         f.depth_encoding = picket_msg_DEPTH_MM_U16;
-        auto& rgb = const_cast<std::vector<std::uint8_t>&>(view.frame.rgb);
-        auto& depth = const_cast<std::vector<std::uint16_t>&>(view.frame.depth_mm);
-        f.color._buffer = rgb.data();
-        f.color._length = f.color._maximum = static_cast<uint32_t>(rgb.size());
-        f.depth_mm._buffer = depth.data();
-        f.depth_mm._length = f.depth_mm._maximum = static_cast<uint32_t>(depth.size());
+        // the C struct only borrows the buffers (_release false); dds_write copies them out
+        f.color._buffer = const_cast<std::uint8_t*>(view.frame.rgb.data());
+        f.color._length = f.color._maximum = static_cast<uint32_t>(view.frame.rgb.size());
+        f.depth_mm._buffer = const_cast<std::uint16_t*>(view.frame.depth_mm.data());
+        f.depth_mm._length = f.depth_mm._maximum = static_cast<uint32_t>(view.frame.depth_mm.size());
         f.color._release = f.depth_mm._release = false;
         link.rgbd.write(f);
       }
+      picket_msg_SonarScan s{};
+      s.robot_id = id;
+      s.frame = frame;
+      s.sim_time_ns = t_ns;
+      for (std::size_t i = 0; i < ranges.size(); ++i) s.range_m[i] = static_cast<float>(ranges[i]);
       // the sonar goes last: robots decide on the sonar frame, so the image is already there
       link.sonar.write(s);
-      link.published.emplace_back(frame, Clock::now());
+      link.published.emplace_back(frame, dds_time());
       if (link.published.size() > kLatencyHistory) link.published.pop_front();
       ++link.frames_published;
     }
