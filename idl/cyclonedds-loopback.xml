@@ -2,12 +2,13 @@
 <!-- picket's Cyclone DDS configuration: every process the project starts uses it (CYCLONEDDS_URI).
      DDS stays on loopback; multicast is forced on lo (it has no MULTICAST flag) so discovery does not
      fall back to participant indices and their 9-participant limit; a 1 s participant lease notices
-     dead processes fast; PICKET_DDS_TAG keeps parallel fleets and test runs apart. -->
+     dead processes fast; PICKET_DDS_TAG keeps parallel fleets and test runs apart; PICKET_DDS_INTERFACE
+     names the interface inside the fault tests' own network namespaces (never a real one). -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
     <General>
       <Interfaces>
-        <NetworkInterface name="lo" multicast="true"/>
+        <NetworkInterface name="${PICKET_DDS_INTERFACE:-lo}" multicast="true"/>
       </Interfaces>
       <AllowMulticast>true</AllowMulticast>
       <MaxMessageSize>65500B</MaxMessageSize>

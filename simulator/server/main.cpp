@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   app.add_option("--lockstep-timeout", options.lockstep_timeout_s, "lockstep: wall seconds to wait for answers")
       ->check(CLI::PositiveNumber);
   app.add_flag("--no-cameras", no_cameras, "publish sonar only (no RGB-D rendering)");
+  app.add_option("--progress-period", options.progress_period_s, "wall seconds between progress lines")
+      ->check(CLI::PositiveNumber);
   app.add_option("--snapshot", snapshot_id, "write robot ID's colour and depth images as PNG, then exit");
   app.add_option("--out", snapshot_dir, "--snapshot: output folder");
   app.add_option("--at", snapshot_time_s, "--snapshot: sim time of the picture (s)");

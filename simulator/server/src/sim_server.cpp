@@ -488,8 +488,18 @@ struct SimServer::Impl {
     if (!force && seconds_since(last_progress) < options.progress_period_s) return;
     last_progress = Clock::now();
     const double wall = seconds_since(start_wall);
-    spdlog::info("t {:.1f} s sim, frame {}, rtf {:.2f}x, robots online {}/{}", world.time_s(), frame,
-                 wall > 0 ? world.time_s() / wall : 0.0, registry.online_ids().size(), links.size());
+    // frames sent and answered since the last progress line, over every robot
+    std::uint64_t sent = 0, answered = 0;
+    for (const auto& [id, l] : links) {
+      sent += l->frames_published;
+      answered += l->frames_answered;
+    }
+    const std::uint64_t d_sent = sent - progress_sent, d_answered = answered - progress_answered;
+    progress_sent = sent;
+    progress_answered = answered;
+    spdlog::info("t {:.1f} s sim, frame {}, rtf {:.2f}x, robots online {}/{}, answered {}/{} frames", world.time_s(),
+                 frame, wall > 0 ? world.time_s() / wall : 0.0, registry.online_ids().size(), links.size(),
+                 d_answered, d_sent);
   }
 
   RunStats run() {
@@ -582,6 +592,8 @@ struct SimServer::Impl {
   long camera_every{1};
   std::uint64_t frame{0};
   std::uint64_t event_seq{0};
+  std::uint64_t progress_sent{0};      // frames published, at the last progress line
+  std::uint64_t progress_answered{0};  // frames answered, at the last progress line
   RunStats stats;
   Clock::time_point start_wall{Clock::now()};
   Clock::time_point last_progress{Clock::now()};
