@@ -9,4 +9,24 @@ std::string intruder_wheels_topic(std::string_view intruder) {
   return "intruder/" + std::string(intruder) + "/wheels";
 }
 
+std::string event_kind_name(picket_msg_EventKind kind) {
+  switch (kind) {
+    case picket_msg_EVENT_SIM_STARTED: return "sim_started";
+    case picket_msg_EVENT_SIM_STOPPING: return "sim_stopping";
+    case picket_msg_EVENT_SPAWNED: return "spawned";
+    case picket_msg_EVENT_TAKEN_OVER: return "taken_over";
+    case picket_msg_EVENT_OFFLINE: return "offline";
+    case picket_msg_EVENT_DUPLICATE_REFUSED: return "duplicate_refused";
+    case picket_msg_EVENT_SPAWN_FAILED: return "spawn_failed";
+    case picket_msg_EVENT_COLLISION: return "collision";
+    case picket_msg_EVENT_COMMAND_REJECTED: return "command_rejected";
+    case picket_msg_EVENT_COMMAND_CLAMPED: return "command_clamped";
+    case picket_msg_EVENT_WATCHDOG_STOP: return "watchdog_stop";
+    case picket_msg_EVENT_WATCHDOG_RESUME: return "watchdog_resume";
+    case picket_msg_EVENT_LATE: return "late";
+    case picket_msg_EVENT_OVERRIDE: return "override";
+  }
+  return "unknown_" + std::to_string(static_cast<int>(kind));
+}
+
 }  // namespace picket::wire

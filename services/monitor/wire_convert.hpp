@@ -18,8 +18,6 @@ TruthFrame to_truth_frame(const picket_msg_WorldTruth& msg);
 ClaimSample to_claim(const picket_msg_Claim& msg);
 // A SimEvent as an EventSample.
 EventSample to_event(const picket_msg_SimEvent& msg);
-// "sim_stopping" for EVENT_SIM_STOPPING, and so on.
-std::string event_kind_name(picket_msg_EventKind kind);
 // An RgbdFrame's colour image (empty when it is not RGB8 or its size does not add up).
 CameraImage to_camera_image(const picket_msg_RgbdFrame& msg);
 // A SonarScan's 8 ranges.

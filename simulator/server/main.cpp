@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
   app.add_option("--wait-robots", options.wait_robots, "lockstep: hold frame 0 until this many robots are online")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--wait-robots-timeout", options.wait_robots_timeout_s, "... for at most this many wall seconds");
+  app.add_option("--wait-truth-readers", options.wait_truth_readers,
+                 "hold frame 0 until this many sim/truth readers (a monitor) are matched")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--lockstep-timeout", options.lockstep_timeout_s, "lockstep: wall seconds to wait for answers")
       ->check(CLI::PositiveNumber);
   app.add_flag("--no-cameras", no_cameras, "publish sonar only (no RGB-D rendering)");

@@ -42,25 +42,6 @@ picket_msg_BodyKind to_msg(BodyKind k) {
   return picket_msg_BODY_OBSTACLE;
 }
 
-const char* event_name(picket_msg_EventKind k) {
-  switch (k) {
-    case picket_msg_EVENT_SIM_STARTED: return "sim_started";
-    case picket_msg_EVENT_SIM_STOPPING: return "sim_stopping";
-    case picket_msg_EVENT_SPAWNED: return "spawned";
-    case picket_msg_EVENT_TAKEN_OVER: return "taken_over";
-    case picket_msg_EVENT_OFFLINE: return "offline";
-    case picket_msg_EVENT_DUPLICATE_REFUSED: return "duplicate_refused";
-    case picket_msg_EVENT_SPAWN_FAILED: return "spawn_failed";
-    case picket_msg_EVENT_COLLISION: return "collision";
-    case picket_msg_EVENT_COMMAND_REJECTED: return "command_rejected";
-    case picket_msg_EVENT_COMMAND_CLAMPED: return "command_clamped";
-    case picket_msg_EVENT_WATCHDOG_STOP: return "watchdog_stop";
-    case picket_msg_EVENT_WATCHDOG_RESUME: return "watchdog_resume";
-    case picket_msg_EVENT_LATE: return "late";
-    case picket_msg_EVENT_OVERRIDE: return "override";
-  }
-  return "event";
-}
 
 // one robot's link to the wire and its bookkeeping
 struct RobotLink {
@@ -69,10 +50,17 @@ struct RobotLink {
         rgbd(p, wire::rgbd_topic(id), wire::Profile::kSensor),
         wheels(p, wire::wheels_topic(id), wire::Profile::kCommand),
         watchdog(watchdog_s) {}
+  // True once the robot's process is matched both ways (its sonar reader, its wheels writer): before
+  // that a frame would be lost to discovery, and a lockstep run would wait a timeout for its answer.
+  bool linked() {
+    if (!linked_) linked_ = sonar.matched_readers() > 0 && !wheels.matched_publications().empty();
+    return linked_;
+  }
   wire::Writer<picket_msg_SonarScan> sonar;
   wire::Writer<picket_msg_RgbdFrame> rgbd;
   wire::Reader<picket_msg_WheelCommand> wheels;
   WheelWatchdog watchdog;
+  bool linked_{false};
   // frame -> when it was sent (dds_time, the machine's clock, comparable to a sample's source timestamp)
   std::deque<std::pair<std::uint64_t, dds_time_t>> published;
   std::uint64_t frames_published{0};
@@ -135,9 +123,9 @@ struct SimServer::Impl {
     const bool noisy = kind == picket_msg_EVENT_LATE || kind == picket_msg_EVENT_COMMAND_CLAMPED ||
                        kind == picket_msg_EVENT_COLLISION;
     if (noisy) {
-      spdlog::debug("event {} robot {} {} {}", event_name(kind), robot_id, subject, detail);
+      spdlog::debug("event {} robot {} {} {}", wire::event_kind_name(kind), robot_id, subject, detail);
     } else {
-      spdlog::info("event {} robot {} {} {}", event_name(kind), robot_id, subject, detail);
+      spdlog::info("event {} robot {} {} {}", wire::event_kind_name(kind), robot_id, subject, detail);
     }
   }
 
@@ -324,6 +312,7 @@ struct SimServer::Impl {
         static_cast<float>(m.min_range_m), static_cast<float>(m.max_range_m)};
     for (const std::uint32_t id : online) {
       RobotLink& link = *links.at(id);
+      if (!link.linked()) continue;
       const SonarScan ranges = sonar.scan(id);
       if (camera_frame) {
         const CameraView& view = camera.render(id);
@@ -350,9 +339,10 @@ struct SimServer::Impl {
       s.frame = frame;
       s.sim_time_ns = t_ns;
       for (std::size_t i = 0; i < ranges.size(); ++i) s.range_m[i] = static_cast<float>(ranges[i]);
-      // the sonar goes last: robots decide on the sonar frame, so the image is already there
-      link.sonar.write(s);
+      // the sonar goes last: robots decide on the sonar frame, so the image is already there; the clock is
+      // read before the write, which returns only after local delivery (a robot may have answered by then)
       link.published.emplace_back(frame, dds_time());
+      link.sonar.write(s);
       if (link.published.size() > kLatencyHistory) link.published.pop_front();
       ++link.frames_published;
     }
@@ -469,11 +459,31 @@ struct SimServer::Impl {
     }
   }
 
+  // a monitor started beside the sim must not miss the first frames of its report
+  void wait_for_truth_readers() {
+    if (options.wait_truth_readers <= 0) return;
+    const auto t0 = Clock::now();
+    while (!shutdown.requested() &&
+           truth_writer.matched_readers() < static_cast<std::uint32_t>(options.wait_truth_readers)) {
+      if (seconds_since(t0) > options.wait_robots_timeout_s) {
+        spdlog::warn("only {} of {} truth readers after {:.0f} s; starting anyway", truth_writer.matched_readers(),
+                     options.wait_truth_readers, options.wait_robots_timeout_s);
+        return;
+      }
+      waitset.wait(DDS_MSECS(20));
+    }
+  }
+
   void wait_for_robots() {
     if (options.clock != ClockMode::kLockstep || options.wait_robots <= 0) return;
     const auto t0 = Clock::now();
     spdlog::info("lockstep: waiting for {} robots to come online", options.wait_robots);
-    while (!shutdown.requested() && static_cast<int>(registry.online_ids().size()) < options.wait_robots) {
+    auto ready = [this] {
+      int n = 0;
+      for (std::uint32_t id : registry.online_ids()) n += links.at(id)->linked() ? 1 : 0;
+      return n;
+    };
+    while (!shutdown.requested() && ready() < options.wait_robots) {
       if (seconds_since(t0) > options.wait_robots_timeout_s) {
         spdlog::warn("lockstep: only {} of {} robots online after {:.0f} s; starting anyway",
                      registry.online_ids().size(), options.wait_robots, options.wait_robots_timeout_s);
@@ -506,6 +516,7 @@ struct SimServer::Impl {
     emit(picket_msg_EVENT_SIM_STARTED, 0, 0, scenario.name,
          std::string("clock ") + (options.clock == ClockMode::kLockstep ? "lockstep" : "realtime"));
     handle_presence();
+    wait_for_truth_readers();
     wait_for_robots();
     start_wall = Clock::now();
     last_progress = start_wall;

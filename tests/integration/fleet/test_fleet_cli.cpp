@@ -173,9 +173,11 @@ TEST_CASE("a short lockstep run writes every report file, and its metrics agree 
   FleetGuard guard{runs};
   // listen on the fleet's tag before it exists, so the check sees every truth frame the monitor sees
   isolate_dds();
+  ::setenv("PICKET_TRUTH_LISTENERS", "1", 1);  // the sim waits for the monitor and for us
   picket::wire::Participant participant;
   Observer obs(participant);
   auto [rc, out] = run_cli(runs, {"up", "--scenario", "thesis", "--clock", "lockstep", "--duration", "20"});
+  ::unsetenv("PICKET_TRUTH_LISTENERS");
   INFO(out);
   REQUIRE(rc == 0);
   const std::string run = current_run(runs);
@@ -251,6 +253,9 @@ TEST_CASE("a short lockstep run writes every report file, and its metrics agree 
     }
   }
   REQUIRE(lat.size() > 100);
+  const auto monitor_samples = m["latency_ms"]["samples"].get<std::size_t>();
+  INFO("latency samples: ours " << lat.size() << ", the monitor's " << monitor_samples);
+  CHECK(monitor_samples == lat.size());
   std::sort(lat.begin(), lat.end());
   auto pct = [&lat](double q) {
     const double pos = q * static_cast<double>(lat.size() - 1);

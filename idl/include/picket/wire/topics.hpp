@@ -26,6 +26,9 @@ std::string wheels_topic(std::uint32_t robot_id);
 // "intruder/<name>/wheels"
 std::string intruder_wheels_topic(std::string_view intruder);
 
+// The snake_case name of an event kind ("duplicate_refused"), for logs and reports.
+std::string event_kind_name(picket_msg_EventKind kind);
+
 // maps a generated C type to its idlc descriptor
 template <class T>
 struct TypeSupport;

@@ -23,6 +23,7 @@ struct ServerOptions {
   double duration_s{0.0};                 // stop after this much sim time; 0 = run until stopped
   int wait_robots{0};                     // lockstep: hold frame 0 until this many robots are online
   double wait_robots_timeout_s{60.0};     // ... or until this much wall time passed
+  int wait_truth_readers{0};              // hold frame 0 until this many sim/truth readers (a monitor) match
   double lockstep_timeout_s{1.0};         // lockstep: wall time to wait for a frame's answers
   double progress_period_s{5.0};          // wall seconds between progress lines
   bool cameras{true};                     // render and publish RGB-D (scenario camera.enabled too)
