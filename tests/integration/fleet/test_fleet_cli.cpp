@@ -24,7 +24,7 @@ namespace {
 std::pair<int, std::string> run_cli(const std::string& runs_dir, std::vector<std::string> args) {
   const std::string out = runs_dir + "/cli.out";
   std::vector<std::string> argv{"/usr/bin/env", "PICKET_RUNS_DIR=" + runs_dir,
-                                "PICKET_BUILD_DIR=" + std::string(PICKET_BINARY_DIR), "python3",
+                                "PICKET_BUILD_DIR=" + std::string(PICKET_BINARY_DIR), "bash",
                                 std::string(PICKET_SOURCE_DIR) + "/scripts/picket"};
   argv.insert(argv.end(), args.begin(), args.end());
   ChildProcess p(argv, out);
