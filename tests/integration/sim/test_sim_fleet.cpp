@@ -206,3 +206,41 @@ TEST_CASE("two lockstep runs of the same scenario and robots give identical trut
   CHECK(a.second == b.second);
   CHECK(a.first == b.first);
 }
+
+TEST_CASE("a person drives an intruder through picket-teleop, then hands it back to its script",
+          "[sim][integration]") {
+  isolate_dds();
+  constexpr const char* kStill = R"(
+name: teleop_test
+arena: {size: [12, 8]}
+intruders:
+  - {name: blue, color: [20, 40, 230], start: {x: 6.0, y: 4.0, yaw_deg: 0}, motion: {kind: still}}
+)";
+  SimProcess sim(kStill, {"--no-cameras"});
+  picket::wire::Participant participant;
+  Observer obs(participant);
+  REQUIRE(obs.wait_matched(10s));
+  // keys from a pipe: forward for 2 s, then q
+  ChildProcess driver({"/bin/sh", "-c",
+                       "(sleep 1; printf w; sleep 2; printf q) | " + bin_path("picket-teleop") + " --intruder blue"},
+                      sim.dir() + "/teleop.log");
+  auto taken = obs.wait_event(picket_msg_EVENT_OVERRIDE, 0, 10s);
+  REQUIRE(taken);
+  CHECK_THAT(taken->detail, Catch::Contains("person"));
+  auto driven = obs.wait_truth_time(taken->sim_time_s + 1.0, 10s);
+  REQUIRE(driven);
+  CHECK(speed(*driven, "blue") > 0.2);  // 3 rad/s on 0.0975 m wheels: 0.29 m/s
+  CHECK(driver.wait(10s) == 0);
+  std::optional<SeenEvent> released;
+  for (int i = 0; i < 500 && !released; ++i) {
+    obs.poll();
+    for (const SeenEvent& e : obs.events()) {
+      if (e.kind == picket_msg_EVENT_OVERRIDE && e.detail.find("script") != std::string::npos) released = e;
+    }
+    std::this_thread::sleep_for(10ms);
+  }
+  REQUIRE(released);
+  auto still = obs.wait_truth_time(released->sim_time_s + 1.0, 10s);
+  REQUIRE(still);
+  CHECK(speed(*still, "blue") < 0.02);  // its script says still
+}
