@@ -29,4 +29,16 @@ std::string event_kind_name(picket_msg_EventKind kind) {
   return "unknown_" + std::to_string(static_cast<int>(kind));
 }
 
+std::string claim_mode_name(picket_msg_ClaimMode mode) {
+  switch (mode) {
+    case picket_msg_MODE_NAVIGATE: return "navigate";
+    case picket_msg_MODE_PURSUE: return "pursue";
+    case picket_msg_MODE_SEARCH: return "search";
+    case picket_msg_MODE_STOP: return "stop";
+    case picket_msg_MODE_ESCAPE: return "escape";
+    case picket_msg_MODE_FAILSAFE: return "failsafe";
+  }
+  return "unknown_" + std::to_string(static_cast<int>(mode));
+}
+
 }  // namespace picket::wire

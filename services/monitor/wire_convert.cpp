@@ -71,14 +71,21 @@ ClaimSample to_claim(const picket_msg_Claim& m) {
   c.session = m.session;
   c.frame = m.frame;
   c.t_s = seconds(m.sim_time_ns);
-  c.mode = str(m.mode);
+  c.seq = m.seq;
+  c.mode = picket::wire::claim_mode_name(m.mode);
   c.target = str(m.target);
   c.target_distance_m = static_cast<double>(m.target_distance_m);
+  c.target_bearing_rad = static_cast<double>(m.target_bearing_rad);
+  c.has_pose = m.has_pose;
+  c.x_m = m.x_m;
+  c.y_m = m.y_m;
+  c.yaw_rad = m.yaw_rad;
   c.decision_us = static_cast<double>(m.decision_us);
   c.sightings.reserve(m.sightings._length);
   for (std::uint32_t i = 0; i < m.sightings._length; ++i) {
     const picket_msg_Sighting& s = m.sightings._buffer[i];
-    c.sightings.push_back({str(s.intruder), s.pixels_left, s.pixels_right, static_cast<double>(s.distance_m)});
+    c.sightings.push_back({str(s.intruder), s.pixels_left, s.pixels_right, static_cast<double>(s.distance_m),
+                           static_cast<double>(s.bearing_rad)});
   }
   return c;
 }

@@ -339,6 +339,12 @@ struct SimServer::Impl {
       s.frame = frame;
       s.sim_time_ns = t_ns;
       for (std::size_t i = 0; i < ranges.size(); ++i) s.range_m[i] = static_cast<float>(ranges[i]);
+      if (const auto pose = world.robot_pose(id)) {
+        s.has_odom = true;
+        s.odom_x_m = pose->x_m;
+        s.odom_y_m = pose->y_m;
+        s.odom_yaw_rad = pose->yaw_rad;
+      }
       // the sonar goes last: robots decide on the sonar frame, so the image is already there; the clock is
       // read before the write, which returns only after local delivery (a robot may have answered by then)
       link.published.emplace_back(frame, dds_time());

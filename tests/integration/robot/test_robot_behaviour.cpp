@@ -24,7 +24,7 @@ struct ClaimLog {
     auto s = reader.take(256);
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (!s.info(i).valid_data) continue;
-      Entry e{s[i].frame, s[i].mode, s[i].target, s[i].target_distance_m, {}};
+      Entry e{s[i].frame, picket::wire::claim_mode_name(s[i].mode), s[i].target, s[i].target_distance_m, {}};
       for (uint32_t k = 0; k < s[i].sightings._length; ++k) {
         e.seen[s[i].sightings._buffer[k].intruder] = s[i].sightings._buffer[k].distance_m;
       }

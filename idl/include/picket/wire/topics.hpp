@@ -28,6 +28,8 @@ std::string intruder_wheels_topic(std::string_view intruder);
 
 // The snake_case name of an event kind ("duplicate_refused"), for logs and reports.
 std::string event_kind_name(picket_msg_EventKind kind);
+// The lowercase name of a claim mode ("pursue"), for logs and reports.
+std::string claim_mode_name(picket_msg_ClaimMode mode);
 
 // maps a generated C type to its idlc descriptor
 template <class T>

@@ -88,7 +88,21 @@ struct RobotNode::Impl {
     wheels.write(c);
   }
 
-  void claim(const Decision& d, float decision_us, const char* mode) {
+  static picket_msg_ClaimMode wire_mode(Mode m) {
+    switch (m) {
+      case Mode::kNavigate: return picket_msg_MODE_NAVIGATE;
+      case Mode::kPursue: return picket_msg_MODE_PURSUE;
+      case Mode::kSearch: return picket_msg_MODE_SEARCH;
+      case Mode::kStop: return picket_msg_MODE_STOP;
+      case Mode::kEscape: return picket_msg_MODE_ESCAPE;
+      case Mode::kFailsafe: return picket_msg_MODE_FAILSAFE;
+    }
+    return picket_msg_MODE_NAVIGATE;
+  }
+
+  void claim(const Decision& d, const SonarScan& scan, float decision_us) {
+    constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
+    const ImageView view = image_view();
     std::vector<picket_msg_Sighting> seen;
     seen.reserve(d.sightings.size());
     for (const ColourSighting& s : d.sightings) {
@@ -97,19 +111,25 @@ struct RobotNode::Impl {
       m.intruder = const_cast<char*>(s.name.c_str());
       m.pixels_left = static_cast<std::uint32_t>(s.pixels_left);
       m.pixels_right = static_cast<std::uint32_t>(s.pixels_right);
-      m.distance_m = s.distance_m ? static_cast<float>(*s.distance_m) : std::numeric_limits<float>::quiet_NaN();
+      m.distance_m = s.distance_m ? static_cast<float>(*s.distance_m) : kNaNf;
+      m.bearing_rad = static_cast<float>(view.bearing_of_column(s.centroid_x_px));
       seen.push_back(m);
     }
     const std::string target = d.target.value_or("");
     picket_msg_Claim c{};
     c.robot_id = options.robot_id;
     c.session = session;
+    c.seq = claims_sent++;
     c.frame = d.frame;
     c.sim_time_ns = static_cast<std::int64_t>(std::llround(d.sim_time_s * kNsPerS));
-    c.mode = const_cast<char*>(mode);
+    c.mode = wire_mode(d.mode);
     c.target = const_cast<char*>(target.c_str());
-    c.target_distance_m =
-        d.target_distance_m ? static_cast<float>(*d.target_distance_m) : std::numeric_limits<float>::quiet_NaN();
+    c.target_distance_m = d.target_distance_m ? static_cast<float>(*d.target_distance_m) : kNaNf;
+    c.target_bearing_rad = d.target_bearing_rad ? static_cast<float>(*d.target_bearing_rad) : kNaNf;
+    c.has_pose = scan.has_odom;
+    c.x_m = scan.odom_x_m;
+    c.y_m = scan.odom_y_m;
+    c.yaw_rad = scan.odom_yaw_rad;
     c.sightings = {static_cast<uint32_t>(seen.size()), static_cast<uint32_t>(seen.size()), seen.data(), false};
     c.left_rad_s = d.wheels.left_rad_s;
     c.right_rad_s = d.wheels.right_rad_s;
@@ -164,6 +184,8 @@ struct RobotNode::Impl {
     v.height_px = f.intrinsics.height_px;
     v.rgb = f.color._buffer;
     v.depth_mm = f.depth_mm._length == static_cast<uint32_t>(n) ? f.depth_mm._buffer : nullptr;
+    v.fx_px = std::isfinite(f.intrinsics.fx_px) && f.intrinsics.fx_px > 0.0F ? f.intrinsics.fx_px : 0.0;
+    v.cx_px = std::isfinite(f.intrinsics.cx_px) ? f.intrinsics.cx_px : 0.0;
     return v;
   }
 
@@ -172,13 +194,16 @@ struct RobotNode::Impl {
     for (std::size_t i = 0; i < kSonarCount; ++i) scan.range_m[i] = s.range_m[i];
     scan.frame = s.frame;
     scan.sim_time_s = static_cast<double>(s.sim_time_ns) / kNsPerS;
+    scan.has_odom = s.has_odom && std::isfinite(s.odom_x_m) && std::isfinite(s.odom_y_m) && std::isfinite(s.odom_yaw_rad);
+    scan.odom_x_m = s.odom_x_m;
+    scan.odom_y_m = s.odom_y_m;
+    scan.odom_yaw_rad = s.odom_yaw_rad;
     take_rgbd();
     const auto t0 = Clock::now();
     const Decision d = policy->decide(scan, image_view());
     const float us = static_cast<float>(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
     command(s.frame, d.wheels.left_rad_s, d.wheels.right_rad_s);
-    const std::string_view mode = to_string(d.mode);
-    claim(d, us, std::string(mode).c_str());
+    claim(d, scan, us);
     ++frames_answered;
     if (d.target != last_target) {
       spdlog::info("frame {}: {} -> {}", s.frame, last_target.value_or("nobody"), d.target.value_or("nobody"));
@@ -251,6 +276,7 @@ struct RobotNode::Impl {
   std::uint64_t image_frame{0};
   bool has_image{false};
   std::uint64_t frames_answered{0};
+  std::uint64_t claims_sent{0};
   std::optional<std::string> last_target;
 };
 

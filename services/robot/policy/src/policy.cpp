@@ -17,6 +17,10 @@ std::string_view to_string(Mode mode) {
       return "search";
     case Mode::kStop:
       return "stop";
+    case Mode::kEscape:
+      return "escape";
+    case Mode::kFailsafe:
+      return "failsafe";
   }
   return "unknown";
 }

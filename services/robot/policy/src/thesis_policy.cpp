@@ -73,6 +73,7 @@ Decision ThesisPolicy::decide(const SonarScan& sonar, const ImageView& image) {
         pixels_left = s.pixels_left;
         pixels_right = s.pixels_right;
         out.target_distance_m = s.distance_m;
+        if (s.visible() && image.has_intrinsics()) out.target_bearing_rad = image.bearing_of_column(s.centroid_x_px);
         break;
       }
     }

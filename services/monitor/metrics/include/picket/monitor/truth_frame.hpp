@@ -76,17 +76,24 @@ struct SightingSample {
   std::uint32_t pixels_left{0};   // its pixels in the image's left half
   std::uint32_t pixels_right{0};  // and in the right half
   double distance_m{kNaN};        // the robot's distance estimate (NaN without depth)
+  double bearing_rad{kNaN};       // bearing of the blob in the robot's frame, + = left (NaN if unknown)
 };
 
 // one robot's decision for one frame
 struct ClaimSample {
   std::uint32_t robot_id{0};             // who decides
   std::uint64_t session{0};              // its session
+  std::uint64_t seq{0};                  // claim number within the session (from 0)
   std::uint64_t frame{0};                // the sensor frame decided on
   double t_s{0.0};                       // that frame's sim time
-  std::string mode;                      // navigate | pursue | search | stop | failsafe
+  std::string mode;                      // navigate | pursue | search | stop | escape | failsafe
   std::string target;                    // intruder followed; empty for none
   double target_distance_m{kNaN};        // the robot's distance estimate to it
+  double target_bearing_rad{kNaN};       // its bearing in the robot's frame, + = left
+  bool has_pose{false};                  // the robot reported its odometry pose
+  double x_m{0.0};                       // that pose
+  double y_m{0.0};
+  double yaw_rad{0.0};
   std::vector<SightingSample> sightings; // every intruder it sees
   double decision_us{kNaN};              // time the robot spent deciding
 };

@@ -20,6 +20,10 @@ struct SonarScan {
   std::array<double, kSonarCount> range_m{};  // so0..so7; +inf = no echo
   std::uint64_t frame{0};                     // simulator frame number
   double sim_time_s{0.0};                     // simulator time of the frame
+  bool has_odom{false};                       // the pose below is valid
+  double odom_x_m{0.0};                       // wheel odometry: pose in the arena frame
+  double odom_y_m{0.0};
+  double odom_yaw_rad{0.0};
 };
 
 }  // namespace picket::robot

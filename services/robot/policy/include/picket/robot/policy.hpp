@@ -27,9 +27,11 @@ enum class Mode {
   kPursue,    // following a target by pixel balance
   kSearch,    // too few target pixels (or none): turning to search
   kStop,      // target big enough in view: holding position
+  kEscape,    // wedged: backing off and turning toward the open side
+  kFailsafe,  // no usable sensor frames: commanding zero (set by the node, not a policy)
 };
 
-// "navigate" / "pursue" / "search" / "stop"
+// "navigate" / "pursue" / "search" / "stop" / "escape" / "failsafe"
 std::string_view to_string(Mode mode);
 
 // one frame's decision and why
@@ -45,6 +47,7 @@ struct Decision {
   std::vector<ColourSighting> sightings;    // one per colour class when segmented, else empty
   std::optional<std::string> target;        // the intruder followed
   std::optional<double> target_distance_m;  // its distance, when measured
+  std::optional<double> target_bearing_rad; // its bearing in the robot's frame (+ = left), when measured
 };
 
 // a robot's brain: sensors in, decision out; pure (no I/O, no clock)
