@@ -86,23 +86,77 @@ bool Observer::wait_matched(std::chrono::milliseconds timeout) {
   return true;
 }
 
-std::uint64_t Observer::truth_hash() const {
-  std::uint64_t h = 1469598103934665603ULL;
-  auto mix = [&h](const void* p, std::size_t n) {
+namespace {
+
+// FNV-1a, fed piece by piece
+class Fnv1a {
+ public:
+  void mix(const void* p, std::size_t n) {
     const auto* b = static_cast<const unsigned char*>(p);
     for (std::size_t i = 0; i < n; ++i) {
-      h ^= b[i];
-      h *= 1099511628211ULL;
-    }
-  };
-  for (const SeenTruth& t : truths_) {
-    mix(&t.frame, sizeof t.frame);
-    for (const auto& [name, v] : t.bodies) {
-      mix(name.data(), name.size());
-      mix(v.data(), sizeof(double) * v.size());
+      h_ ^= b[i];
+      h_ *= 1099511628211ULL;
     }
   }
-  return h;
+  template <class T>
+  void value(const T& v) {
+    mix(&v, sizeof v);
+  }
+  void text(const std::string& s) { mix(s.data(), s.size()); }
+  std::uint64_t digest() const { return h_; }
+
+ private:
+  std::uint64_t h_{1469598103934665603ULL};
+};
+
+}  // namespace
+
+std::uint64_t Observer::truth_hash() const {
+  Fnv1a h;
+  for (const SeenTruth& t : truths_) {
+    h.value(t.frame);
+    for (const auto& [name, v] : t.bodies) {
+      h.text(name);
+      h.mix(v.data(), sizeof(double) * v.size());
+    }
+  }
+  return h.digest();
+}
+
+std::uint64_t Observer::behaviour_hash() const {
+  Fnv1a h;
+  for (const SeenTruth& t : truths_) {
+    h.value(t.frame);
+    for (const auto& [a, b] : t.contacts) {
+      h.text(a);
+      h.text(b);
+    }
+    for (const auto& [robot, intruder, pixels] : t.views) {
+      h.value(robot);
+      h.text(intruder);
+      h.value(pixels);
+    }
+    for (const auto& [id, r] : t.robots) {
+      h.value(id);
+      h.value(r.online);
+      h.value(r.frames_published);
+      h.value(r.frames_answered);
+      h.value(r.frames_late);
+      h.value(r.last_answered_frame);
+      h.value(r.commands_rejected);
+      h.value(r.commands_clamped);
+      h.value(r.watchdog_stopped);
+      h.value(r.left_rad_s);
+      h.value(r.right_rad_s);
+    }
+  }
+  for (const SeenEvent& e : events_) {
+    h.value(e.kind);
+    h.value(e.robot_id);
+    h.text(e.subject);
+    h.value(e.sim_time_s);
+  }
+  return h.digest();
 }
 
 FakeRobot::FakeRobot(const wire::Participant& participant, std::uint32_t id, std::uint64_t session)

@@ -69,6 +69,10 @@ class Observer {
   bool wait_matched(std::chrono::milliseconds timeout);
   // FNV-1a over every body pose of every truth sample, in frame order.
   std::uint64_t truth_hash() const;
+  // FNV-1a over what a lockstep run decides beyond poses: contacts, camera views, each robot's
+  // deterministic counters and applied speeds, and every event's kind, robot, subject and time (not
+  // sessions, pids or latencies, which differ from run to run).
+  std::uint64_t behaviour_hash() const;
 
  private:
   wire::Reader<picket_msg_WorldTruth> truth_;
