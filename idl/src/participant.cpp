@@ -35,6 +35,17 @@ Participant::Participant(std::optional<dds_domainid_t> domain) {
                   "domain " + std::to_string(id));
 }
 
+std::string guid_text(const Guid& guid) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  for (std::size_t i = 0; i < guid.size(); ++i) {
+    if (i > 0 && i % 4 == 0) out += ':';
+    out += kHex[guid[i] >> 4];
+    out += kHex[guid[i] & 0xf];
+  }
+  return out;
+}
+
 dds_instance_handle_t Participant::instance_handle() const {
   dds_instance_handle_t ih = 0;
   check(dds_get_instance_handle(handle_, &ih), "dds_get_instance_handle", "participant");

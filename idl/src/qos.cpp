@@ -7,6 +7,9 @@ namespace picket::wire {
 
 namespace {
 constexpr int32_t kSensorDepth = 1;
+// per robot: a second writer on a robot's wheels (a forger, a duplicate process) cannot displace the
+// owner's newest command before the sim takes them all (keep-last-1 let a 1 kHz writer displace 60 of 64)
+constexpr int32_t kCommandDepth = 16;
 constexpr int32_t kTruthDepth = 2048;  // a 90 s run at 15.6 Hz fits: a busy monitor catches up
 constexpr int32_t kClaimDepth = 64;    // per robot: the monitor sees every claim even in fast lockstep
 constexpr int32_t kEventDepth = 1024;
@@ -35,7 +38,7 @@ Qos make_qos(Profile profile) {
   switch (profile) {
     case Profile::kSensor:
     case Profile::kCommand:
-      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, kSensorDepth);
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, profile == Profile::kCommand ? kCommandDepth : kSensorDepth);
       dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
       break;
     case Profile::kPresence:

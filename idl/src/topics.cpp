@@ -25,6 +25,9 @@ std::string event_kind_name(picket_msg_EventKind kind) {
     case picket_msg_EVENT_WATCHDOG_RESUME: return "watchdog_resume";
     case picket_msg_EVENT_LATE: return "late";
     case picket_msg_EVENT_OVERRIDE: return "override";
+    case picket_msg_EVENT_HEALTH: return "health";
+    case picket_msg_EVENT_COMMAND_FOREIGN: return "command_foreign";
+    case picket_msg_EVENT_FAULT: return "fault";
   }
   return "unknown_" + std::to_string(static_cast<int>(kind));
 }

@@ -1,4 +1,4 @@
-// picket-sim: the ODE physics server. Parse, build, run, clean exit.
+// picket-sim: the ODE physics server. Parse, check, build, run, clean exit (2 for a bad command line).
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -8,6 +8,10 @@
 #include "picket/sim/sim_server.hpp"
 #include "picket/wire/log.hpp"
 #include "picket/wire/waitset.hpp"
+
+namespace {
+constexpr int kUsageError = 2;  // a value on the command line is refused
+}  // namespace
 
 int main(int argc, char** argv) {
   // first, so every thread (Cyclone's too) inherits the blocked stop signals
@@ -20,23 +24,26 @@ int main(int argc, char** argv) {
   std::string snapshot_dir;
   double snapshot_time_s = 0.0;
   bool no_cameras = false;
+  std::string latency_spec, drop_spec;
   app.add_option("--scenario", scenario_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
   app.add_option("--clock", clock, "realtime (paced to the wall clock) or lockstep (waits for every robot)")
       ->check(CLI::IsMember({"realtime", "lockstep"}));
-  app.add_option("--rtf", options.rtf, "realtime: sim seconds per wall second")->check(CLI::PositiveNumber);
-  app.add_option("--duration", options.duration_s, "stop after this many sim seconds (0 = until stopped)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--wait-robots", options.wait_robots, "lockstep: hold frame 0 until this many robots are online")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--rtf", options.rtf, "realtime: sim seconds per wall second (0 < rtf <= 1000)");
+  app.add_option("--duration", options.duration_s, "stop after this many sim seconds (0 = until stopped)");
+  app.add_option("--wait-robots", options.wait_robots, "lockstep: hold frame 0 until this many robots are online");
   app.add_option("--wait-robots-timeout", options.wait_robots_timeout_s, "... for at most this many wall seconds");
   app.add_option("--wait-truth-readers", options.wait_truth_readers,
-                 "hold frame 0 until this many sim/truth readers (a monitor) are matched")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--lockstep-timeout", options.lockstep_timeout_s, "lockstep: wall seconds to wait for answers")
-      ->check(CLI::PositiveNumber);
+                 "hold frame 0 until this many sim/truth readers (a monitor) are matched");
+  app.add_option("--wait-truth-readers-timeout", options.wait_truth_readers_timeout_s,
+                 "... for at most this many wall seconds");
+  app.add_option("--lockstep-timeout", options.lockstep_timeout_s, "lockstep: wall seconds to wait for answers");
   app.add_flag("--no-cameras", no_cameras, "publish sonar only (no RGB-D rendering)");
-  app.add_option("--progress-period", options.progress_period_s, "wall seconds between progress lines")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--progress-period", options.progress_period_s, "wall seconds between progress lines");
+  app.add_option("--inject-latency-ms", latency_spec,
+                 "fault injection: send frames this late, [ID:]MS[,...] (a bare MS means every robot)");
+  app.add_option("--drop-frames-pct", drop_spec, "fault injection: withhold this share of frames, [ID:]PCT[,...]");
+  app.add_option("--fault-file", options.fault_file,
+                 "fault injection: a file of 'latency_ms SPEC' / 'drop_pct SPEC' lines, re-read when it changes");
   app.add_option("--snapshot", snapshot_id, "write robot ID's colour and depth images as PNG, then exit");
   app.add_option("--out", snapshot_dir, "--snapshot: output folder");
   app.add_option("--at", snapshot_time_s, "--snapshot: sim time of the picture (s)");
@@ -45,6 +52,17 @@ int main(int argc, char** argv) {
   options.cameras = !no_cameras;
 
   picket::wire::init_logging("picket-sim");
+  try {
+    if (!latency_spec.empty()) options.faults.set_latency(latency_spec, "--inject-latency-ms");
+    if (!drop_spec.empty()) options.faults.set_drop(drop_spec, "--drop-frames-pct");
+    picket::sim::validate(options);
+    if (!std::isfinite(snapshot_time_s) || snapshot_time_s < 0.0 || snapshot_time_s > 3600.0) {
+      throw std::invalid_argument("--at must be a finite number of seconds in 0..3600");
+    }
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
+    return kUsageError;
+  }
   try {
     picket::scenario::Scenario scenario = picket::scenario::load_scenario(scenario_path);
     if (snapshot_id >= 0) {
@@ -57,7 +75,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     spdlog::info("scenario {} ({}), clock {}, rtf {}", scenario.name, scenario_path, clock, options.rtf);
-    picket::sim::SimServer server(std::move(scenario), options, shutdown);
+    picket::sim::SimServer server(std::move(scenario), std::move(options), shutdown);
     server.run();
     return 0;
   } catch (const std::exception& e) {

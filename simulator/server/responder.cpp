@@ -9,8 +9,14 @@
 #include "picket/wire/log.hpp"
 #include "picket/wire/participant.hpp"
 #include "picket/wire/waitset.hpp"
+#include "responder_convert.hpp"
 
 namespace wire = picket::wire;
+
+namespace {
+const std::string kPolicy = "responder";  // the policy name its presence carries
+constexpr dds_duration_t kAckTimeout = DDS_SECS(2);  // at exit: the last answers reach the sim
+}  // namespace
 
 int main(int argc, char** argv) {
   wire::ShutdownSignal shutdown;
@@ -43,12 +49,7 @@ int main(int argc, char** argv) {
                                                                          wire::Profile::kCommand);
       l.sonar->attach_to(waitset.handle());
       links.push_back(std::move(l));
-      picket_msg_RobotPresence p{};
-      p.robot_id = id;
-      p.session = session + id;
-      p.pid = static_cast<std::uint32_t>(::getpid());
-      p.policy = const_cast<char*>("responder");
-      presence.write(p);
+      presence.write(picket::responder::to_presence(id, session + id, static_cast<std::uint32_t>(::getpid()), kPolicy));
     }
     spdlog::info("answering robots {}..{} with ({}, {}) rad/s", first, first + count - 1, left, right);
     std::uint64_t answered = 0;
@@ -58,18 +59,14 @@ int main(int argc, char** argv) {
         auto samples = links[i].sonar->take();
         for (std::size_t k = 0; k < samples.size(); ++k) {
           if (!samples.info(k).valid_data) continue;
-          picket_msg_WheelCommand c{};
-          c.robot_id = first + i;
-          c.session = session + first + i;
-          c.answers_frame = samples[k].frame;
-          c.left_rad_s = left;
-          c.right_rad_s = right;
-          links[i].wheels->write(c);
+          links[i].wheels->write(
+              picket::responder::to_answer(first + i, session + first + i, samples[k].frame, left, right));
           ++answered;
         }
       }
     }
     spdlog::info("stopping after {} answers", answered);
+    for (const Link& l : links) (void)l.wheels->wait_for_acks(kAckTimeout);
     return 0;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

@@ -2,12 +2,14 @@
 #include <signal.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <map>
 #include <thread>
 
 #include "picket/wire/participant.hpp"
+#include "picket/wire/sample.hpp"
 #include "process.hpp"
 #include "wire_pattern.hpp"
 
@@ -38,9 +40,10 @@ TEST_CASE("two processes exchange RGB-D frames at 15 Hz: >= 95 % delivered, byte
       if (static_cast<long long>(f.frame) <= last) ++out_of_order;
       last = static_cast<long long>(f.frame);
       picket::testing::fill_pattern(f.frame, kWidth, kHeight, color, depth);
-      const bool same = f.color._length == color.size() && f.depth_mm._length == depth.size() &&
-                        std::memcmp(f.color._buffer, color.data(), color.size()) == 0 &&
-                        std::memcmp(f.depth_mm._buffer, depth.data(), depth.size() * 2) == 0;
+      const auto got_color = picket::wire::view(f.color);
+      const auto got_depth = picket::wire::view(f.depth_mm);
+      const bool same = std::equal(got_color.begin(), got_color.end(), color.begin(), color.end()) &&
+                        std::equal(got_depth.begin(), got_depth.end(), depth.begin(), depth.end());
       if (!same) ++corrupt;
     }
   }

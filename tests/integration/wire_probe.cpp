@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "picket/wire/participant.hpp"
+#include "picket/wire/sample.hpp"
 #include "wire_pattern.hpp"
 
 namespace wire = picket::wire;
@@ -67,16 +68,14 @@ int publish_rgbd(int frames, double hz, int width, int height, bool best_effort)
     f.sim_time_ns = now_ns();  // the send time, so the receiver can measure latency
     f.intrinsics.width_px = static_cast<uint16_t>(width);
     f.intrinsics.height_px = static_cast<uint16_t>(height);
-    f.color._buffer = color.data();
-    f.color._length = f.color._maximum = static_cast<uint32_t>(color.size());
-    f.depth_mm._buffer = depth.data();
-    f.depth_mm._length = f.depth_mm._maximum = static_cast<uint32_t>(depth.size());
+    f.color = wire::borrow_seq(color);
+    f.depth_mm = wire::borrow_seq(depth);
     if (dds_write(writer.handle(), &f) < 0) std::fprintf(stderr, "write %d failed\n", k);
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
     std::this_thread::sleep_until(next);
   }
   // let reliable retransmits finish before the participant goes
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  (void)dds_wait_for_acks(writer.handle(), DDS_SECS(5));
   return 0;
 }
 
@@ -123,7 +122,8 @@ int presence(std::uint32_t id, std::size_t expect, double timeout_s, bool hold) 
   p.robot_id = id;
   p.session = static_cast<std::uint64_t>(::getpid());
   p.pid = static_cast<std::uint32_t>(::getpid());
-  p.policy = const_cast<char*>("probe");
+  const std::string policy = "probe";
+  p.policy = wire::borrow(policy);
   writer.write(p);
   std::printf("ready\n");
   std::fflush(stdout);

@@ -5,28 +5,31 @@
 namespace picket::sim {
 
 PresenceVerdict FleetRegistry::on_presence(const PresenceInfo& presence) {
-  if (refused_sessions_.count(presence.session) != 0) return PresenceVerdict::kAlreadyRefused;
   auto it = records_.find(presence.robot_id);
+  if (refused_writers_.count(presence.writer) != 0) {
+    if (it != records_.end()) ++it->second.presence_refused;
+    return PresenceVerdict::kAlreadyRefused;
+  }
+  auto take = [&presence](RobotRecord& r) {
+    r.online = true;
+    r.session = presence.session;
+    r.owner_writer = presence.writer;
+    r.owner_participant = presence.participant;
+  };
   if (it == records_.end() || (!it->second.online && !it->second.has_body)) {
     RobotRecord& r = records_[presence.robot_id];
     r.robot_id = presence.robot_id;
-    r.online = true;
-    r.session = presence.session;
-    r.publication_handle = presence.publication_handle;
+    take(r);
     return PresenceVerdict::kNewRobot;
   }
   RobotRecord& r = it->second;
   if (r.online) {
-    if (r.session == presence.session) {
-      r.publication_handle = presence.publication_handle;
-      return PresenceVerdict::kRefreshed;
-    }
-    refused_sessions_.insert(presence.session);
+    if (r.owner_writer == presence.writer) return PresenceVerdict::kRefreshed;
+    refused_writers_.insert(presence.writer);
+    ++r.presence_refused;
     return PresenceVerdict::kDuplicateRefused;
   }
-  r.online = true;
-  r.session = presence.session;
-  r.publication_handle = presence.publication_handle;
+  take(r);
   return PresenceVerdict::kTakeOver;
 }
 
@@ -37,11 +40,11 @@ void FleetRegistry::drop(std::uint32_t robot_id) {
   if (it != records_.end() && !it->second.has_body) records_.erase(it);
 }
 
-std::vector<std::uint32_t> FleetRegistry::on_live_writers(const std::vector<std::uint64_t>& live_handles) {
+std::vector<std::uint32_t> FleetRegistry::on_live_writers(const std::vector<Guid>& live_writers) {
   std::vector<std::uint32_t> gone;
   for (auto& [id, r] : records_) {
     if (!r.online) continue;
-    if (std::find(live_handles.begin(), live_handles.end(), r.publication_handle) == live_handles.end()) {
+    if (std::find(live_writers.begin(), live_writers.end(), r.owner_writer) == live_writers.end()) {
       r.online = false;
       gone.push_back(id);
     }

@@ -1,5 +1,7 @@
 #include "sim_harness.hpp"
 
+#include "picket/wire/sample.hpp"
+
 #include <unistd.h>
 
 #include <fstream>
@@ -25,8 +27,8 @@ void Observer::poll() {
     auto s = events_reader_.take(256);
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (!s.info(i).valid_data) continue;
-      events_.push_back({s[i].kind, s[i].robot_id, s[i].session, s[i].subject, s[i].detail,
-                         static_cast<double>(s[i].sim_time_ns) * 1e-9});
+      events_.push_back({s[i].kind, s[i].robot_id, s[i].session, std::string(wire::view(s[i].subject)),
+                         std::string(wire::view(s[i].detail)), static_cast<double>(s[i].sim_time_ns) * 1e-9});
     }
   }
   auto s = truth_.take(256);
@@ -35,17 +37,15 @@ void Observer::poll() {
     SeenTruth t;
     t.frame = s[i].frame;
     t.sim_time_s = static_cast<double>(s[i].sim_time_ns) * 1e-9;
-    for (uint32_t b = 0; b < s[i].bodies._length; ++b) {
-      const picket_msg_BodyTruth& bt = s[i].bodies._buffer[b];
-      t.bodies[bt.name] = {bt.x_m, bt.y_m, bt.yaw_rad, bt.vx_m_s, bt.vy_m_s};
+    for (const picket_msg_BodyTruth& bt : wire::view(s[i].bodies)) {
+      t.bodies[std::string(wire::view(bt.name))] = {bt.x_m, bt.y_m, bt.yaw_rad, bt.vx_m_s, bt.vy_m_s};
     }
-    for (uint32_t r = 0; r < s[i].robots._length; ++r) t.robots[s[i].robots._buffer[r].robot_id] = s[i].robots._buffer[r];
-    for (uint32_t c = 0; c < s[i].contacts._length; ++c) {
-      t.contacts.emplace_back(s[i].contacts._buffer[c].a, s[i].contacts._buffer[c].b);
+    for (const picket_msg_RobotTruth& r : wire::view(s[i].robots)) t.robots[r.robot_id] = r;
+    for (const picket_msg_ContactTruth& c : wire::view(s[i].contacts)) {
+      t.contacts.emplace_back(wire::view(c.a), wire::view(c.b));
     }
-    for (uint32_t v = 0; v < s[i].views._length; ++v) {
-      const picket_msg_CameraTruth& ct = s[i].views._buffer[v];
-      t.views.emplace_back(ct.robot_id, ct.intruder, ct.pixels);
+    for (const picket_msg_CameraTruth& ct : wire::view(s[i].views)) {
+      t.views.emplace_back(ct.robot_id, wire::view(ct.intruder), ct.pixels);
     }
     t.rtf = s[i].rtf;
     truths_.push_back(std::move(t));
@@ -171,7 +171,8 @@ void FakeRobot::announce() {
   p.robot_id = id_;
   p.session = session_;
   p.pid = static_cast<std::uint32_t>(::getpid());
-  p.policy = const_cast<char*>("test");
+  const std::string policy = "test";
+  p.policy = wire::borrow(policy);
   presence_.write(p);
 }
 

@@ -1,9 +1,14 @@
 // the wire layer on its own: entities, QoS profiles, errors that name the call, topic names
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <map>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "picket/wire/error.hpp"
 #include "picket/wire/participant.hpp"
+#include "picket/wire/sample.hpp"
 #include "picket/wire/waitset.hpp"
 #include "process.hpp"
 
@@ -83,7 +88,8 @@ TEST_CASE("QoS profiles carry what the topics need", "[wire]") {
     CHECK(history(p).first == DDS_HISTORY_KEEP_LAST);
   }
   CHECK(history(wire::Profile::kSensor).second == 1);
-  CHECK(history(wire::Profile::kCommand).second == 1);
+  // deeper than one, so a second writer on a robot's wheels cannot displace the owner's newest command
+  CHECK(history(wire::Profile::kCommand).second > 1);
   CHECK(durability(wire::Profile::kPresence) == DDS_DURABILITY_TRANSIENT_LOCAL);
   CHECK(durability(wire::Profile::kEvent) == DDS_DURABILITY_TRANSIENT_LOCAL);
   CHECK(durability(wire::Profile::kSensor) == DDS_DURABILITY_VOLATILE);
@@ -133,4 +139,103 @@ TEST_CASE("a shutdown request triggers an attached waitset", "[wire]") {
   shutdown.request();
   CHECK(shutdown.requested());
   CHECK(reader.wait(DDS_SECS(1)));
+}
+
+TEST_CASE("strings and vectors are borrowed into samples; sequences are viewed as spans", "[wire]") {
+  std::string name = "robot_3";
+  const std::string scenario = "thesis";
+  picket_msg_BodyTruth body{};
+  body.name = wire::borrow(name);
+  CHECK(body.name == name.data());
+  picket_msg_WorldTruth truth{};
+  truth.scenario = wire::borrow(scenario);
+  CHECK(wire::view(truth.scenario) == "thesis");
+  CHECK(wire::view(static_cast<const char*>(nullptr)).empty());
+
+  const std::vector<picket_msg_BodyTruth> bodies{body, body};
+  truth.bodies = wire::borrow_seq(bodies);
+  CHECK(truth.bodies._length == 2);
+  CHECK(truth.bodies._maximum == 2);
+  CHECK_FALSE(truth.bodies._release);  // Cyclone must never free what we lend it
+  const auto span = wire::view(truth.bodies);
+  REQUIRE(span.size() == 2);
+  CHECK(span.data() == bodies.data());
+  CHECK(wire::view(span[1].name) == "robot_3");
+
+  const std::vector<picket_msg_CameraTruth> none;
+  truth.views = wire::borrow_seq(none);
+  CHECK(truth.views._length == 0);
+  CHECK(truth.views._buffer == nullptr);
+  CHECK(wire::view(truth.views).empty());
+
+  const std::vector<std::uint8_t> rgb{1, 2, 3, 4, 5, 6};
+  picket_msg_RgbdFrame frame{};
+  frame.color = wire::borrow_seq(std::span<const std::uint8_t>(rgb).subspan(3));
+  CHECK(frame.color._length == 3);
+  CHECK(wire::view(frame.color)[0] == 4);
+}
+
+TEST_CASE("a borrowed sample survives the write: the reader gets every byte", "[wire]") {
+  picket::testing::isolate_dds();
+  wire::Participant participant;
+  wire::Reader<picket_msg_WorldTruth> reader(participant, std::string(wire::kSimTruthTopic), wire::Profile::kTruth);
+  wire::Writer<picket_msg_WorldTruth> writer(participant, std::string(wire::kSimTruthTopic), wire::Profile::kTruth);
+  REQUIRE(writer.wait_for_readers(1, std::chrono::seconds(5)));
+  const std::string scenario = "borrowed";
+  std::vector<std::string> names{"robot_1", "blue"};
+  std::vector<picket_msg_BodyTruth> bodies(2);
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    bodies[i].name = wire::borrow(names[i]);
+    bodies[i].x_m = static_cast<double>(i) + 0.5;
+  }
+  picket_msg_WorldTruth t{};
+  t.frame = 7;
+  t.scenario = wire::borrow(scenario);
+  t.bodies = wire::borrow_seq(bodies);
+  REQUIRE(writer.write(t));
+  CHECK(writer.wait_for_acks(DDS_SECS(2)));
+  REQUIRE(reader.wait(DDS_SECS(2)));
+  auto samples = reader.take();
+  REQUIRE(samples.size() == 1);
+  CHECK(wire::view(samples[0].scenario) == "borrowed");
+  const auto got = wire::view(samples[0].bodies);
+  REQUIRE(got.size() == 2);
+  CHECK(wire::view(got[1].name) == "blue");
+  CHECK(got[1].x_m == 1.5);
+  CHECK(writer.failed_writes() == 0);
+}
+
+TEST_CASE("a sample's writer is known by its GUID and its participant's", "[wire]") {
+  picket::testing::isolate_dds();
+  wire::Participant mine;
+  wire::Participant other;
+  wire::Reader<picket_msg_WheelCommand> reader(mine, wire::wheels_topic(4), wire::Profile::kCommand);
+  wire::Writer<picket_msg_WheelCommand> own(mine, wire::wheels_topic(4), wire::Profile::kCommand);
+  wire::Writer<picket_msg_WheelCommand> foreign(other, wire::wheels_topic(4), wire::Profile::kCommand);
+  REQUIRE(own.wait_for_readers(1, std::chrono::seconds(5)));
+  REQUIRE(foreign.wait_for_readers(1, std::chrono::seconds(5)));
+  picket_msg_WheelCommand c{};
+  c.robot_id = 4;
+  c.answers_frame = 1;
+  REQUIRE(own.write(c));
+  c.answers_frame = 2;
+  REQUIRE(foreign.write(c));
+  std::map<std::uint64_t, wire::PublicationIdentity> by_frame;
+  for (int i = 0; i < 100 && by_frame.size() < 2; ++i) {
+    reader.wait(DDS_MSECS(50));
+    auto s = reader.take();
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      if (!s.info(k).valid_data) continue;
+      auto id = reader.publication_identity(s.info(k).publication_handle);
+      REQUIRE(id);
+      by_frame[s[k].answers_frame] = *id;
+    }
+  }
+  REQUIRE(by_frame.size() == 2);
+  // both sent on the same key with the same payload fields; only DDS tells them apart
+  CHECK(by_frame[1].participant != by_frame[2].participant);
+  CHECK(by_frame[1].writer != by_frame[2].writer);
+  // a GUID's first 12 bytes are its participant's prefix
+  CHECK(std::equal(by_frame[1].writer.begin(), by_frame[1].writer.begin() + 12, by_frame[1].participant.begin()));
+  CHECK(wire::guid_text(by_frame[1].writer).size() == 35);
 }

@@ -3,8 +3,11 @@
 
 #include <dds/dds.h>
 
+#include <array>
 #include <chrono>
 #include <cstdint>
+#include <cstring>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,23 +35,32 @@ class Participant : public Entity {
   dds_instance_handle_t instance_handle() const;
 };
 
+// a DDS GUID (16 bytes: participant prefix and entity id), as a plain value
+using Guid = std::array<std::uint8_t, 16>;
+
+// Formats a GUID as Cyclone's traces do ("0110abcd:...:1c1"), for logs.
+std::string guid_text(const Guid& guid);
+
+// who wrote a sample: the writer's GUID and its participant's GUID (identity by DDS, not by payload)
+struct PublicationIdentity {
+  Guid writer{};       // the writer's GUID
+  Guid participant{};  // the GUID of the participant that owns the writer
+};
+
 // a topic of generated type T with the QoS of one profile
 template <class T>
 class Topic : public Entity {
  public:
-  Topic(const Participant& participant, const std::string& name, Profile profile)
-      : name_(name), profile_(profile) {
+  Topic(const Participant& participant, const std::string& name, Profile profile) : name_(name) {
     const Qos qos = make_qos(profile);
     handle_ = check(dds_create_topic(participant.handle(), TypeSupport<T>::descriptor(), name.c_str(),
                                      qos.get(), nullptr),
                     "dds_create_topic", name);
   }
   const std::string& name() const { return name_; }
-  Profile profile() const { return profile_; }
 
  private:
   std::string name_;
-  Profile profile_;
 };
 
 // a writer; write() never throws (per-frame code): it reports failure and counts it
@@ -71,8 +83,6 @@ class Writer : public Entity {
     }
     return true;
   }
-  // Marks an instance as gone for readers (keyed topics).
-  bool dispose(const T& key_sample) noexcept { return dds_writedispose(handle_, &key_sample) >= 0; }
   // Readers currently matched.
   std::uint32_t matched_readers() const {
     dds_publication_matched_status_t st{};
@@ -89,6 +99,10 @@ class Writer : public Entity {
     }
     return true;
   }
+  // Waits until every matched reliable reader acknowledged what was written, or `timeout` passes; true
+  // when all acknowledged (use before exit instead of sleeping, so the last samples arrive).
+  bool wait_for_acks(dds_duration_t timeout) const noexcept { return dds_wait_for_acks(handle_, timeout) == 0; }
+  // Writes that failed since the writer was created, and the return code of the last failure.
   std::uint64_t failed_writes() const { return failed_writes_; }
   dds_return_t last_error() const { return last_error_; }
   const std::string& topic_name() const { return topic_.name(); }
@@ -178,6 +192,20 @@ class Reader : public Entity {
       handles.resize(static_cast<std::size_t>(n) * 2);
     }
   }
+  // The writer and participant GUIDs of matched publication `handle` (a sample's
+  // info.publication_handle); nullopt when it is no longer matched. Cached per handle.
+  std::optional<PublicationIdentity> publication_identity(dds_instance_handle_t handle) const {
+    if (auto it = identities_.find(handle); it != identities_.end()) return it->second;
+    dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(handle_, handle);
+    if (ep == nullptr) return std::nullopt;
+    PublicationIdentity id;
+    static_assert(sizeof ep->key.v == sizeof id.writer && sizeof ep->participant_key.v == sizeof id.participant);
+    std::memcpy(id.writer.data(), ep->key.v, id.writer.size());
+    std::memcpy(id.participant.data(), ep->participant_key.v, id.participant.size());
+    dds_builtintopic_free_endpoint(ep);
+    identities_.emplace(handle, id);
+    return id;
+  }
   // Also signals `waitset` (one shared by many readers) when data arrives.
   void attach_to(dds_entity_t waitset, dds_attach_t cookie = 0) const {
     check(dds_waitset_attach(waitset, condition_.handle(), cookie), "dds_waitset_attach", topic_.name());
@@ -199,6 +227,7 @@ class Reader : public Entity {
   Topic<T> topic_;
   Entity condition_;
   Entity waitset_;
+  mutable std::map<dds_instance_handle_t, PublicationIdentity> identities_;  // handles are never reused
 };
 
 // a waitset shared by many readers (Reader::attach_to) and the shutdown guard

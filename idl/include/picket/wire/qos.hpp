@@ -10,7 +10,7 @@ namespace picket::wire {
 // the kinds of traffic picket carries; each topic uses exactly one
 enum class Profile {
   kSensor,    // robot/<id>/sonar, robot/<id>/rgbd: reliable keep-last-1 (newest frame wins)
-  kCommand,   // robot/<id>/wheels: reliable keep-last-1
+  kCommand,   // robot/<id>/wheels: reliable keep-last-16 (one writer cannot displace another's newest)
   kPresence,  // fleet/robots: reliable, transient-local, liveliness automatic 1 s
   kClaim,     // fleet/claims: reliable, transient-local keep-last-64, liveliness automatic 1 s
   kTruth,     // sim/truth: reliable keep-last-2048 (a slow monitor lags, loses only beyond that, never blocks)
