@@ -244,3 +244,180 @@ intruders:
   REQUIRE(still);
   CHECK(speed(*still, "blue") < 0.02);  // its script says still
 }
+
+TEST_CASE("absurd command-line values are refused with a reason and exit 2", "[sim][integration]") {
+  isolate_dds();
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"--rtf", "nan"}, "--rtf"},
+      {{"--rtf", "-1"}, "--rtf"},
+      {{"--rtf", "inf"}, "--rtf"},
+      {{"--rtf", "1e9"}, "--rtf"},
+      {{"--duration", "nan"}, "--duration"},
+      {{"--duration", "-5"}, "--duration"},
+      {{"--lockstep-timeout", "0"}, "--lockstep-timeout"},
+      {{"--wait-robots-timeout", "nan"}, "--wait-robots-timeout"},
+      {{"--wait-truth-readers-timeout", "-1"}, "--wait-truth-readers-timeout"},
+      {{"--progress-period", "nan"}, "--progress-period"},
+      {{"--wait-robots", "-3"}, "--wait-robots"},
+      {{"--inject-latency-ms", "nan"}, "--inject-latency-ms"},
+      {{"--drop-frames-pct", "3:150"}, "--drop-frames-pct"},
+      {{"--at", "nan", "--snapshot", "1", "--out", "/tmp"}, "--at"},
+  };
+  for (const auto& [args, named] : cases) {
+    std::vector<std::string> all{"--no-cameras"};
+    all.insert(all.end(), args.begin(), args.end());
+    SimProcess sim(kWorld, all);
+    INFO(args[0] << " " << args[1]);
+    REQUIRE(sim.process().wait(20s) == 2);
+    CHECK_THAT(sim.log(), Catch::Contains(named));
+  }
+}
+
+TEST_CASE("forged wheel commands with a copied session change nothing and are counted; forged presence refused",
+          "[sim][integration]") {
+  isolate_dds();
+  SimProcess sim(kWorld, {"--no-cameras"});
+  picket::wire::Participant participant;
+  picket::wire::Participant forger_participant;  // another process as far as DDS can tell
+  Observer obs(participant);
+  FakeRobot owner(participant, 1, 5001);
+  owner.announce();
+  auto spawned = obs.wait_event(picket_msg_EVENT_SPAWNED, 1, 10s);
+  REQUIRE(spawned);
+  // the forger copies the owner's session (it is public on fleet/robots) and floods the wheels
+  FakeRobot forger(forger_participant, 1, 5001);
+  forger.announce();
+  auto refused = obs.wait_event(picket_msg_EVENT_DUPLICATE_REFUSED, 1, 10s);
+  REQUIRE(refused);
+  const auto until = std::chrono::steady_clock::now() + 1500ms;
+  int forged = 0;
+  while (std::chrono::steady_clock::now() < until) {
+    owner.command(owner.newest_frame().value_or(0), 0.0, 0.0);
+    for (int i = 0; i < 5; ++i, ++forged) forger.command(owner.newest_frame().value_or(0), i % 2 ? 5.0 : 100.0, 5.0);
+    std::this_thread::sleep_for(10ms);
+  }
+  auto t = obs.wait_truth_time(obs.truths().back().sim_time_s + 0.3, 5s);
+  REQUIRE(t);
+  CHECK(speed(*t, "robot_1") < 0.02);
+  const picket_msg_RobotTruth& r = t->robots.at(1);
+  CHECK(r.online);
+  CHECK(r.session == 5001);
+  CHECK(r.commands_foreign >= static_cast<std::uint32_t>(forged / 2));
+  CHECK(r.commands_clamped == 0);  // the forger's huge values were refused, not clamped
+  CHECK(r.presence_refused >= 1);
+  CHECK(r.left_rad_s == 0.0);
+  auto foreign = obs.wait_event(picket_msg_EVENT_COMMAND_FOREIGN, 1, 5s);
+  REQUIRE(foreign);
+  // logged at a bounded rate: hundreds of forged commands, a few lines
+  std::size_t lines = 0;
+  for (std::size_t p = sim.log().find("command_foreign"); p != std::string::npos;
+       p = sim.log().find("command_foreign", p + 1)) {
+    ++lines;
+  }
+  CHECK(lines >= 1);
+  CHECK(lines <= 5);
+  // the owner still drives
+  const auto drive_until = std::chrono::steady_clock::now() + 1s;
+  while (std::chrono::steady_clock::now() < drive_until) {
+    owner.command(owner.newest_frame().value_or(0), 3.0, 3.0);
+    std::this_thread::sleep_for(30ms);
+  }
+  auto driven = obs.wait_truth_time(0.0, 1s);
+  REQUIRE(driven);
+  CHECK(speed(*driven, "robot_1") > 0.1);
+}
+
+TEST_CASE("realtime: each robot's frames at its own phase, exactly one per period", "[sim][integration]") {
+  isolate_dds();
+  SimProcess sim(kWorld, {"--no-cameras"});
+  picket::wire::Participant participant;
+  Observer obs(participant);
+  REQUIRE(obs.wait_matched(10s));
+  ChildProcess responder({bin_path("picket-responder"), "--first", "1", "--robots", "3"}, sim.dir() + "/resp.log");
+  for (std::uint32_t id = 1; id <= 3; ++id) REQUIRE(obs.wait_event(picket_msg_EVENT_SPAWNED, id, 10s));
+  auto start = obs.wait_truth_time(obs.truths().back().sim_time_s + 0.5, 10s);
+  REQUIRE(start);
+  REQUIRE(obs.wait_truth_time(start->sim_time_s + 2.0, 10s));
+  // from truth frame to truth frame, every linked robot was sent exactly one more frame
+  std::size_t pairs = 0;
+  for (std::size_t i = 1; i < obs.truths().size(); ++i) {
+    const SeenTruth& a = obs.truths()[i - 1];
+    const SeenTruth& b = obs.truths()[i];
+    if (a.sim_time_s < start->sim_time_s || b.frame != a.frame + 1) continue;
+    for (std::uint32_t id = 1; id <= 3; ++id) {
+      INFO("robot " << id << " frame " << b.frame);
+      CHECK(b.robots.at(id).frames_published == a.robots.at(id).frames_published + 1);
+    }
+    ++pairs;
+  }
+  CHECK(pairs >= 25);
+  // and the robots' frames are sensed at different steps of the period: their answered frames are
+  // all current, so the latency stays that of one frame
+  const SeenTruth& last = obs.truths().back();
+  for (std::uint32_t id = 1; id <= 3; ++id) CHECK(last.robots.at(id).frames_answered > 20);
+}
+
+TEST_CASE("a stall of the sim itself is not a robot fault, and its missed time is not run at once",
+          "[sim][integration]") {
+  isolate_dds();
+  SimProcess sim(kWorld, {"--no-cameras"});
+  picket::wire::Participant participant;
+  Observer obs(participant);
+  REQUIRE(obs.wait_matched(10s));
+  ChildProcess responder({bin_path("picket-responder"), "--first", "1", "--robots", "2", "--left", "1.0", "--right",
+                          "1.0"},
+                         sim.dir() + "/resp.log");
+  REQUIRE(obs.wait_event(picket_msg_EVENT_SPAWNED, 2, 10s));
+  auto before = obs.wait_truth_time(obs.truths().back().sim_time_s + 0.5, 10s);
+  REQUIRE(before);
+  sim.process().signal(SIGSTOP);
+  std::this_thread::sleep_for(3s);
+  sim.process().signal(SIGCONT);
+  const auto resumed = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(500ms);
+  obs.poll();
+  const double sim_after_half_s = obs.truths().back().sim_time_s;
+  const double wall_since_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - resumed).count();
+  // realtime resumes from now: half a second later, not 3.5 s of sim time
+  CHECK(sim_after_half_s - before->sim_time_s < 0.3 + 0.5 + wall_since_s);
+  REQUIRE(obs.wait_truth_time(sim_after_half_s + 3.0, 10s));
+  for (const SeenEvent& e : obs.events()) {
+    INFO("event " << picket::wire::event_kind_name(e.kind) << " robot " << e.robot_id << ": " << e.detail);
+    CHECK(e.kind != picket_msg_EVENT_OFFLINE);
+    CHECK(e.kind != picket_msg_EVENT_TAKEN_OVER);
+  }
+  bool stall_seen = false;
+  for (const SeenEvent& e : obs.events()) stall_seen |= e.kind == picket_msg_EVENT_HEALTH && e.subject == "stall";
+  CHECK(stall_seen);
+  CHECK(obs.truths().back().robots.at(1).online);
+  CHECK(obs.truths().back().robots.at(2).online);
+}
+
+TEST_CASE("frame drops and latency injected by the sim on request", "[sim][integration]") {
+  isolate_dds();
+  SimProcess sim(kWorld, {"--no-cameras", "--clock", "lockstep", "--wait-robots", "2", "--duration", "4",
+                          "--drop-frames-pct", "1:50", "--inject-latency-ms", "2:30"});
+  picket::wire::Participant participant;
+  Observer obs(participant);
+  REQUIRE(obs.wait_matched(10s));
+  ChildProcess responder({bin_path("picket-responder"), "--first", "1", "--robots", "2"}, sim.dir() + "/resp.log");
+  REQUIRE(sim.process().wait(60s) == 0);
+  obs.poll();
+  REQUIRE_FALSE(obs.truths().empty());
+  const SeenTruth& last = obs.truths().back();
+  const auto& r1 = last.robots.at(1);
+  const auto& r2 = last.robots.at(2);
+  // robot 1: about half its frames withheld, and none of those is waited for
+  CHECK(r1.frames_dropped > last.frame / 4);
+  CHECK(r1.frames_dropped < last.frame * 3 / 4);
+  CHECK(r1.frames_published + r1.frames_dropped == last.frame + 1);
+  CHECK(r1.frames_late == 0);
+  // robot 2: every frame, each sent 30 ms late (the lockstep waits for it)
+  CHECK(r2.frames_dropped == 0);
+  CHECK(r2.injected_latency_ms == Approx(30.0));
+  CHECK(r2.frames_late == 0);
+  CHECK(r2.frames_answered + 1 >= last.frame);
+  bool announced = false;
+  for (const SeenEvent& e : obs.events()) announced |= e.kind == picket_msg_EVENT_FAULT;
+  CHECK(announced);
+}
