@@ -1,10 +1,11 @@
-// micro-benchmark (not a ctest): time of one ThesisPolicy::decide() at 160x120 over 2000 frames,
-// with the intruders moving so every frame differs; prints median and p99 per configuration
+// micro-benchmark (not a ctest): time of one decide() at 160x120 over 2000 frames, with the
+// intruders moving so every frame differs; prints median and p99 per policy and configuration
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <vector>
 
+#include "picket/robot/picket_policy.hpp"
 #include "picket/robot/thesis_policy.hpp"
 
 #include "robot_test_support.hpp"
@@ -24,8 +25,7 @@ struct Stats {
   double max_us{0.0};
 };
 
-Stats run(const char* label, const PolicyConfig& config) {
-  ThesisPolicy policy(config);
+Stats run(const char* label, Policy& policy, bool moving) {
   // a few frames prepared up front so the timing sees only decide()
   std::vector<test::TestFrame> frames;
   for (int i = 0; i < 16; ++i) {
@@ -35,13 +35,38 @@ Stats run(const char* label, const PolicyConfig& config) {
     frame.fill(130 - 4 * i, 50, 20, 26, test::kGreenPaint, static_cast<std::uint16_t>(3600 - 40 * i));
     frames.push_back(std::move(frame));
   }
-  const SonarScan scan = test::clear_scan();
+  SonarScan scan = test::clear_scan();
+  scan.range_m[0] = 1.2;  // a wall on the left, something ahead-right: the planner has points
+  scan.range_m[5] = 2.0;
+  // three teammates' claims, each seeing both intruders
+  std::vector<PeerClaim> peers;
+  for (std::uint32_t id = 2; id <= 4; ++id) {
+    PeerClaim p;
+    p.robot_id = id;
+    p.has_pose = true;
+    p.x_m = -1.0 * id;
+    p.y_m = 0.5 * id;
+    p.target = "blue";
+    p.target_distance_m = 3.0 + id;
+    p.target_bearing_rad = 0.1;
+    p.sightings = {{"blue", 3.0 + id, 0.1}, {"green", 3.5 + id, -0.2}};
+    peers.push_back(p);
+  }
   std::vector<double> times_us;
   times_us.reserve(kFrames);
   double sink = 0.0;
   for (int i = 0; i < kFrames + kWarmup; ++i) {
-    const ImageView view = frames[static_cast<std::size_t>(i) % frames.size()].view();
+    ImageView view = frames[static_cast<std::size_t>(i) % frames.size()].view();
+    view.fx_px = 147.0;
+    view.cx_px = 80.0;
+    scan.frame = static_cast<std::uint64_t>(i);
+    scan.sim_time_s = 0.064 * i;
+    scan.has_odom = true;
+    scan.odom_x_m = moving ? 0.01 * i : 0.0;
+    scan.odom_yaw_rad = moving ? 0.002 * i : 0.0;
+    for (PeerClaim& p : peers) p.sim_time_s = scan.sim_time_s;
     const auto start = std::chrono::steady_clock::now();
+    policy.observe_fleet(1, peers);
     const Decision d = policy.decide(scan, view);
     const auto stop = std::chrono::steady_clock::now();
     sink += d.wheels.left_rad_s;
@@ -59,20 +84,29 @@ Stats run(const char* label, const PolicyConfig& config) {
   return s;
 }
 
+Stats run_thesis(const char* label, const PolicyConfig& config) {
+  ThesisPolicy policy(config);
+  return run(label, policy, false);
+}
+
 }  // namespace
 
 int main() {
-  const Stats thesis = run("thesis policy, thesis_rgb", PolicyConfig{});
+  const Stats thesis = run_thesis("thesis policy, thesis_rgb", PolicyConfig{});
   PolicyConfig masks;
   masks.perception.produce_masks = true;
-  run("thesis policy, thesis_rgb + masks", masks);
+  run_thesis("thesis policy, thesis_rgb + masks", masks);
   PolicyConfig hsv;
   hsv.perception.colour_classes = {preset_colour_class("blue", ColourMethod::kHsv),
                                    preset_colour_class("green", ColourMethod::kHsv),
                                    preset_colour_class("red", ColourMethod::kHsv)};
-  run("thesis policy, hsv x3", hsv);
+  run_thesis("thesis policy, hsv x3", hsv);
   hsv.perception.produce_masks = true;
-  run("thesis policy, hsv x3 + masks", hsv);
-  // the budget: well under 0.5 ms per decision
-  return thesis.p99_us < 500.0 ? 0 : 1;
+  run_thesis("thesis policy, hsv x3 + masks", hsv);
+  PicketPolicy picket(PolicyConfig{});
+  const Stats p = run("picket policy, 3 teammates", picket, true);
+  PicketPolicy braitenberg(PolicyConfig{}, PicketParams{}, Avoidance::kBraitenberg);
+  run("braitenberg policy, 3 teammates", braitenberg, true);
+  // the budget: 0.5 ms per decision at the median
+  return thesis.p99_us < 500.0 && p.median_us < 500.0 ? 0 : 1;
 }

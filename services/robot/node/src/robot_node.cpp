@@ -7,16 +7,18 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <random>
 #include <thread>
 
+#include "picket/robot/frame_freshness.hpp"
+#include "picket/robot/robot_wire.hpp"
 #include "picket/wire/participant.hpp"
 
 namespace picket::robot {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-constexpr double kNsPerS = 1e9;
 
 std::uint64_t new_session() {
   std::random_device rd;
@@ -39,7 +41,9 @@ struct RobotNode::Impl {
         sonar(participant, wire::sonar_topic(options.robot_id), wire::Profile::kSensor),
         rgbd(participant, wire::rgbd_topic(options.robot_id), wire::Profile::kSensor),
         wheels(participant, wire::wheels_topic(options.robot_id), wire::Profile::kCommand),
-        claims(participant, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim) {
+        claims(participant, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim),
+        fleet_claims(participant, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim),
+        freshness(FreshnessConfig{options.stale_limit_s, std::max(options.stale_stop_s, options.stale_limit_s), 2.0}) {
     sonar.attach_to(waitset.handle());
     events.attach_to(waitset.handle());
     shutdown.attach(participant.handle(), waitset.handle());
@@ -64,18 +68,9 @@ struct RobotNode::Impl {
   }
 
   void announce() {
-    picket_msg_RobotPresence p{};
-    p.robot_id = options.robot_id;
-    p.session = session;
-    p.pid = static_cast<std::uint32_t>(::getpid());
-    p.policy = const_cast<char*>(policy_name.c_str());
-    if (options.spawn_pose) {
-      p.has_pose = true;
-      p.x_m = options.spawn_pose->x_m;
-      p.y_m = options.spawn_pose->y_m;
-      p.yaw_rad = options.spawn_pose->yaw_rad;
-    }
-    if (!presence_writer.write(p)) throw std::runtime_error("could not announce on fleet/robots");
+    const PresenceSample p(options.robot_id, session, static_cast<std::uint32_t>(::getpid()), policy_name,
+                           options.spawn_pose);
+    if (!presence_writer.write(p.sample())) throw std::runtime_error("could not announce on fleet/robots");
   }
 
   void command(std::uint64_t frame, double left, double right) {
@@ -88,53 +83,37 @@ struct RobotNode::Impl {
     wheels.write(c);
   }
 
-  static picket_msg_ClaimMode wire_mode(Mode m) {
-    switch (m) {
-      case Mode::kNavigate: return picket_msg_MODE_NAVIGATE;
-      case Mode::kPursue: return picket_msg_MODE_PURSUE;
-      case Mode::kSearch: return picket_msg_MODE_SEARCH;
-      case Mode::kStop: return picket_msg_MODE_STOP;
-      case Mode::kEscape: return picket_msg_MODE_ESCAPE;
-      case Mode::kFailsafe: return picket_msg_MODE_FAILSAFE;
-    }
-    return picket_msg_MODE_NAVIGATE;
+  void claim(const Decision& d, const SonarScan& scan, const ImageView& view, Mode mode, const WheelCommand& sent,
+             float decision_us) {
+    ClaimContext ctx;
+    ctx.robot_id = options.robot_id;
+    ctx.session = session;
+    ctx.seq = claims_sent++;
+    ctx.mode = mode;
+    ctx.wheels = sent;
+    ctx.decision_us = decision_us;
+    ctx.stale_frames = freshness.stale_frames();
+    const ClaimSample c(d, scan, view, ctx);
+    claims.write(c.sample());
   }
 
-  void claim(const Decision& d, const SonarScan& scan, float decision_us) {
-    constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
-    const ImageView view = image_view();
-    std::vector<picket_msg_Sighting> seen;
-    seen.reserve(d.sightings.size());
-    for (const ColourSighting& s : d.sightings) {
-      if (!s.visible()) continue;
-      picket_msg_Sighting m{};
-      m.intruder = const_cast<char*>(s.name.c_str());
-      m.pixels_left = static_cast<std::uint32_t>(s.pixels_left);
-      m.pixels_right = static_cast<std::uint32_t>(s.pixels_right);
-      m.distance_m = s.distance_m ? static_cast<float>(*s.distance_m) : kNaNf;
-      m.bearing_rad = static_cast<float>(view.bearing_of_column(s.centroid_x_px));
-      seen.push_back(m);
+  // every teammate's newest claim (and the sim time it carries)
+  void take_claims() {
+    auto samples = fleet_claims.take(256);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (!samples.info(i).valid_data) continue;
+      const picket_msg_Claim& c = samples[i];
+      if (c.robot_id == options.robot_id) continue;
+      PeerClaim p = peer_from_wire(c);
+      freshness.heard(p.sim_time_s);
+      auto it = peers.find(p.robot_id);
+      if (it == peers.end() || p.sim_time_s >= it->second.sim_time_s || c.session != peer_sessions[p.robot_id]) {
+        peer_sessions[p.robot_id] = c.session;
+        peers[p.robot_id] = std::move(p);
+      }
     }
-    const std::string target = d.target.value_or("");
-    picket_msg_Claim c{};
-    c.robot_id = options.robot_id;
-    c.session = session;
-    c.seq = claims_sent++;
-    c.frame = d.frame;
-    c.sim_time_ns = static_cast<std::int64_t>(std::llround(d.sim_time_s * kNsPerS));
-    c.mode = wire_mode(d.mode);
-    c.target = const_cast<char*>(target.c_str());
-    c.target_distance_m = d.target_distance_m ? static_cast<float>(*d.target_distance_m) : kNaNf;
-    c.target_bearing_rad = d.target_bearing_rad ? static_cast<float>(*d.target_bearing_rad) : kNaNf;
-    c.has_pose = scan.has_odom;
-    c.x_m = scan.odom_x_m;
-    c.y_m = scan.odom_y_m;
-    c.yaw_rad = scan.odom_yaw_rad;
-    c.sightings = {static_cast<uint32_t>(seen.size()), static_cast<uint32_t>(seen.size()), seen.data(), false};
-    c.left_rad_s = d.wheels.left_rad_s;
-    c.right_rad_s = d.wheels.right_rad_s;
-    c.decision_us = decision_us;
-    claims.write(c);
+    peer_list.clear();
+    for (const auto& [id, p] : peers) peer_list.push_back(p);
   }
 
   // events about this process: a refusal ends it
@@ -143,6 +122,7 @@ struct RobotNode::Impl {
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (!samples.info(i).valid_data) continue;
       const picket_msg_SimEvent& e = samples[i];
+      freshness.heard(sim_seconds(e.sim_time_ns));
       if (e.robot_id != options.robot_id || e.session != session) continue;
       if (e.kind == picket_msg_EVENT_DUPLICATE_REFUSED) {
         spdlog::error("the simulator refused this process: {}", e.detail);
@@ -162,6 +142,9 @@ struct RobotNode::Impl {
   // keeps the newest RGB-D frame (its loan is held until a newer one arrives)
   void take_rgbd() {
     auto samples = rgbd.take();
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (samples.info(i).valid_data) freshness.heard(sim_seconds(samples[i].sim_time_ns));
+    }
     for (std::size_t i = samples.size(); i-- > 0;) {
       if (!samples.info(i).valid_data) continue;
       if (!has_image || samples[i].frame >= image_frame) {
@@ -174,36 +157,42 @@ struct RobotNode::Impl {
     }
   }
 
-  ImageView image_view() const {
-    ImageView v;
-    if (!has_image) return v;
+  // the newest image, or an empty view when there is none or it is stale beside the sonar frame
+  ImageView image_view(double scan_time_s) const {
+    if (!has_image) return {};
     const picket_msg_RgbdFrame& f = image[image_index];
-    const long n = static_cast<long>(f.intrinsics.width_px) * f.intrinsics.height_px;
-    if (f.color._length != static_cast<uint32_t>(n * 3)) return v;
-    v.width_px = f.intrinsics.width_px;
-    v.height_px = f.intrinsics.height_px;
-    v.rgb = f.color._buffer;
-    v.depth_mm = f.depth_mm._length == static_cast<uint32_t>(n) ? f.depth_mm._buffer : nullptr;
-    v.fx_px = std::isfinite(f.intrinsics.fx_px) && f.intrinsics.fx_px > 0.0F ? f.intrinsics.fx_px : 0.0;
-    v.cx_px = std::isfinite(f.intrinsics.cx_px) ? f.intrinsics.cx_px : 0.0;
-    return v;
+    if (scan_time_s - sim_seconds(f.sim_time_ns) > options.stale_limit_s) return {};
+    return view_from_wire(f);
   }
 
   void on_sonar(const picket_msg_SonarScan& s) {
-    SonarScan scan;
-    for (std::size_t i = 0; i < kSonarCount; ++i) scan.range_m[i] = s.range_m[i];
-    scan.frame = s.frame;
-    scan.sim_time_s = static_cast<double>(s.sim_time_ns) / kNsPerS;
-    scan.has_odom = s.has_odom && std::isfinite(s.odom_x_m) && std::isfinite(s.odom_y_m) && std::isfinite(s.odom_yaw_rad);
-    scan.odom_x_m = s.odom_x_m;
-    scan.odom_y_m = s.odom_y_m;
-    scan.odom_yaw_rad = s.odom_yaw_rad;
+    const SonarScan scan = scan_from_wire(s);
     take_rgbd();
+    take_claims();
+    const ImageView view = image_view(scan.sim_time_s);
+    const Freshness fresh = freshness.judge(scan.sim_time_s);
     const auto t0 = Clock::now();
-    const Decision d = policy->decide(scan, image_view());
+    policy->observe_fleet(options.robot_id, peer_list);
+    const Decision d = policy->decide(scan, view);
     const float us = static_cast<float>(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
-    command(s.frame, d.wheels.left_rad_s, d.wheels.right_rad_s);
-    claim(d, scan, us);
+    // a stale frame: slow, then stop (failsafe), and say so once per stale spell
+    WheelCommand sent = d.wheels;
+    Mode mode = d.mode;
+    if (fresh.stale) {
+      sent.left_rad_s *= fresh.speed_scale;
+      sent.right_rad_s *= fresh.speed_scale;
+      if (fresh.speed_scale <= 0.0) mode = Mode::kFailsafe;
+      if (!stale_spell) {
+        spdlog::warn("frame {} is {:.3f} s behind the newest sim time heard (limit {:.3f} s): slowing, stopping "
+                     "beyond {:.3f} s", s.frame, fresh.age_s, options.stale_limit_s, options.stale_stop_s);
+        stale_spell = true;
+      }
+    } else if (stale_spell) {
+      spdlog::info("frames are fresh again (frame {}); {} stale so far", s.frame, freshness.stale_frames());
+      stale_spell = false;
+    }
+    command(s.frame, sent.left_rad_s, sent.right_rad_s);
+    claim(d, scan, view, mode, sent, us);
     ++frames_answered;
     if (d.target != last_target) {
       spdlog::info("frame {}: {} -> {}", s.frame, last_target.value_or("nobody"), d.target.value_or("nobody"));
@@ -228,6 +217,9 @@ struct RobotNode::Impl {
       waitset.wait(DDS_MSECS(100));
       if (auto code = check_events()) return *code;
       auto samples = sonar.take();
+      for (std::size_t i = 0; i < samples.size(); ++i) {
+        if (samples.info(i).valid_data) freshness.heard(sim_seconds(samples[i].sim_time_ns));
+      }
       // act on the newest scan only: an old frame is not worth answering
       for (std::size_t i = samples.size(); i-- > 0;) {
         if (!samples.info(i).valid_data) continue;
@@ -271,6 +263,12 @@ struct RobotNode::Impl {
   wire::Reader<picket_msg_RgbdFrame> rgbd;
   wire::Writer<picket_msg_WheelCommand> wheels;
   wire::Writer<picket_msg_Claim> claims;
+  wire::Reader<picket_msg_Claim> fleet_claims;
+  FrameFreshness freshness;
+  bool stale_spell{false};
+  std::map<std::uint32_t, PeerClaim> peers;
+  std::map<std::uint32_t, std::uint64_t> peer_sessions;
+  std::vector<PeerClaim> peer_list;
   wire::LoanedSamples<picket_msg_RgbdFrame> image;
   std::size_t image_index{0};
   std::uint64_t image_frame{0};

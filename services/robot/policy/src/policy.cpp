@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "picket/robot/picket_policy.hpp"
 #include "picket/robot/thesis_policy.hpp"
 
 namespace picket::robot {
@@ -25,11 +26,17 @@ std::string_view to_string(Mode mode) {
   return "unknown";
 }
 
-std::vector<std::string> policy_names() { return {"thesis"}; }
+std::vector<std::string> policy_names() { return {"picket", "braitenberg", "thesis"}; }
 
 std::unique_ptr<Policy> make_policy(std::string_view name, const PolicyConfig& config) {
   if (name == "thesis") {
     return std::make_unique<ThesisPolicy>(config);
+  }
+  if (name == "picket") {
+    return std::make_unique<PicketPolicy>(config, PicketParams{}, Avoidance::kPlanner);
+  }
+  if (name == "braitenberg") {
+    return std::make_unique<PicketPolicy>(config, PicketParams{}, Avoidance::kBraitenberg);
   }
   std::string valid;
   for (const std::string& known : policy_names()) {

@@ -203,9 +203,9 @@ TEST_CASE("masks are exposed through the policy when asked for", "[policy]") {
 TEST_CASE("make_policy knows 'thesis' and lists the valid names otherwise", "[policy]") {
   const auto policy = make_policy("thesis", PolicyConfig{});
   CHECK(policy->name() == "thesis");
-  CHECK(policy_names() == std::vector<std::string>{"thesis"});
-  CHECK_THROWS_WITH(make_policy("picket", PolicyConfig{}),
-                    Catch::Contains("unknown policy 'picket'") && Catch::Contains("thesis"));
+  CHECK(policy_names() == std::vector<std::string>{"picket", "braitenberg", "thesis"});
+  CHECK_THROWS_WITH(make_policy("nope", PolicyConfig{}),
+                    Catch::Contains("unknown policy 'nope'") && Catch::Contains("thesis"));
   PolicyConfig bad;
   bad.navigation.balance_band_m = -1.0;
   CHECK_THROWS_AS(make_policy("thesis", bad), PolicyConfigError);

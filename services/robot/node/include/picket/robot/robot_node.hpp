@@ -16,9 +16,11 @@ namespace picket::robot {
 // how the process runs; defaults are the command line's
 struct NodeOptions {
   std::uint32_t robot_id{0};                  // which robot this process drives
-  std::string policy{"thesis"};               // policy name for make_policy()
+  std::string policy{"picket"};               // policy name for make_policy()
   std::optional<scenario::Pose2> spawn_pose;  // a pose to ask the sim for
   double frame_timeout_s{0.5};                // no frame for this long (wall): command zero
+  double stale_limit_s{0.25};                 // a frame this far behind the newest sim time heard is stale
+  double stale_stop_s{0.5};                   // stale frames slow the robot down to zero at this age
   double startup_check_s{0.2};                // how long to look for a live owner of the same id
 };
 

@@ -13,6 +13,7 @@
 
 #include "picket/robot/arithmetic_mean_navigation.hpp"
 #include "picket/robot/colour_segmenter.hpp"
+#include "picket/robot/fleet_view.hpp"
 #include "picket/robot/image_view.hpp"
 #include "picket/robot/pixel_balance_following.hpp"
 #include "picket/robot/policy_config.hpp"
@@ -60,6 +61,13 @@ class Policy {
 
   // the name make_policy() knows it by
   virtual std::string_view name() const = 0;
+  // Hands the policy the last claim of every teammate heard of (this robot is `self_id`; the
+  // claims may be old: the policy judges their age by its frames' sim time). Called before
+  // decide(); policies that decide alone ignore it.
+  virtual void observe_fleet(std::uint32_t self_id, std::span<const PeerClaim> claims) {
+    (void)self_id;
+    (void)claims;
+  }
   // Decides one frame; never throws on bad input (a bad frame is counted, see bad_frames()).
   virtual Decision decide(const SonarScan& sonar, const ImageView& image) = 0;
   // one CV_8U mask per colour class from the last segmented frame (empty unless enabled)

@@ -1,0 +1,132 @@
+// conversions between picket's wire samples and the robot brain's types
+#include "picket/robot/robot_wire.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace picket::robot {
+namespace {
+constexpr double kNsPerS = 1e9;
+constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
+
+bool finite_pose(bool has, double x, double y, double yaw) {
+  return has && std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw);
+}
+}  // namespace
+
+double sim_seconds(std::int64_t sim_time_ns) { return static_cast<double>(sim_time_ns) / kNsPerS; }
+
+SonarScan scan_from_wire(const picket_msg_SonarScan& s) {
+  SonarScan scan;
+  for (std::size_t i = 0; i < kSonarCount; ++i) scan.range_m[i] = s.range_m[i];
+  scan.frame = s.frame;
+  scan.sim_time_s = sim_seconds(s.sim_time_ns);
+  scan.has_odom = finite_pose(s.has_odom, s.odom_x_m, s.odom_y_m, s.odom_yaw_rad);
+  scan.odom_x_m = s.odom_x_m;
+  scan.odom_y_m = s.odom_y_m;
+  scan.odom_yaw_rad = s.odom_yaw_rad;
+  return scan;
+}
+
+ImageView view_from_wire(const picket_msg_RgbdFrame& f) {
+  ImageView v;
+  const long n = static_cast<long>(f.intrinsics.width_px) * f.intrinsics.height_px;
+  if (n <= 0 || f.color._length != static_cast<std::uint32_t>(n * 3)) return v;
+  v.width_px = static_cast<int>(f.intrinsics.width_px);
+  v.height_px = static_cast<int>(f.intrinsics.height_px);
+  v.rgb = f.color._buffer;
+  v.depth_mm = f.depth_mm._length == static_cast<std::uint32_t>(n) ? f.depth_mm._buffer : nullptr;
+  v.fx_px = std::isfinite(f.intrinsics.fx_px) && f.intrinsics.fx_px > 0.0F ? f.intrinsics.fx_px : 0.0;
+  v.cx_px = std::isfinite(f.intrinsics.cx_px) ? f.intrinsics.cx_px : 0.0;
+  return v;
+}
+
+PeerClaim peer_from_wire(const picket_msg_Claim& c) {
+  PeerClaim p;
+  p.robot_id = c.robot_id;
+  p.sim_time_s = sim_seconds(c.sim_time_ns);
+  p.has_pose = finite_pose(c.has_pose, c.x_m, c.y_m, c.yaw_rad);
+  p.x_m = c.x_m;
+  p.y_m = c.y_m;
+  p.yaw_rad = c.yaw_rad;
+  p.active = c.mode != picket_msg_MODE_FAILSAFE;
+  p.following = c.mode == picket_msg_MODE_PURSUE || c.mode == picket_msg_MODE_STOP;
+  p.target = c.target != nullptr ? c.target : "";
+  p.target_distance_m = c.target_distance_m;
+  p.target_bearing_rad = c.target_bearing_rad;
+  p.sightings.reserve(c.sightings._length);
+  for (std::uint32_t i = 0; i < c.sightings._length; ++i) {
+    const picket_msg_Sighting& s = c.sightings._buffer[i];
+    p.sightings.push_back({s.intruder != nullptr ? s.intruder : "", s.distance_m, s.bearing_rad});
+  }
+  return p;
+}
+
+picket_msg_ClaimMode wire_mode(Mode m) {
+  switch (m) {
+    case Mode::kNavigate: return picket_msg_MODE_NAVIGATE;
+    case Mode::kPursue: return picket_msg_MODE_PURSUE;
+    case Mode::kSearch: return picket_msg_MODE_SEARCH;
+    case Mode::kStop: return picket_msg_MODE_STOP;
+    case Mode::kEscape: return picket_msg_MODE_ESCAPE;
+    case Mode::kFailsafe: return picket_msg_MODE_FAILSAFE;
+  }
+  return picket_msg_MODE_NAVIGATE;
+}
+
+ClaimSample::ClaimSample(const Decision& d, const SonarScan& scan, const ImageView& view, const ClaimContext& ctx)
+    : target_(d.target.value_or("")) {
+  names_.reserve(d.sightings.size());
+  sightings_.reserve(d.sightings.size());
+  for (const ColourSighting& s : d.sightings) {
+    if (!s.visible()) continue;
+    names_.push_back(s.name);
+  }
+  std::size_t k = 0;
+  for (const ColourSighting& s : d.sightings) {
+    if (!s.visible()) continue;
+    picket_msg_Sighting m{};
+    m.intruder = names_[k++].data();
+    m.pixels_left = static_cast<std::uint32_t>(s.pixels_left);
+    m.pixels_right = static_cast<std::uint32_t>(s.pixels_right);
+    m.distance_m = s.distance_m ? static_cast<float>(*s.distance_m) : kNaNf;
+    m.bearing_rad = static_cast<float>(view.bearing_of_column(s.centroid_x_px));
+    sightings_.push_back(m);
+  }
+  sample_.robot_id = ctx.robot_id;
+  sample_.session = ctx.session;
+  sample_.seq = ctx.seq;
+  sample_.frame = d.frame;
+  sample_.sim_time_ns = static_cast<std::int64_t>(std::llround(d.sim_time_s * kNsPerS));
+  sample_.mode = wire_mode(ctx.mode);
+  sample_.target = target_.data();
+  sample_.target_distance_m = d.target_distance_m ? static_cast<float>(*d.target_distance_m) : kNaNf;
+  sample_.target_bearing_rad = d.target_bearing_rad ? static_cast<float>(*d.target_bearing_rad) : kNaNf;
+  sample_.has_pose = scan.has_odom;
+  sample_.x_m = scan.odom_x_m;
+  sample_.y_m = scan.odom_y_m;
+  sample_.yaw_rad = scan.odom_yaw_rad;
+  const auto n = static_cast<std::uint32_t>(sightings_.size());
+  sample_.sightings = {n, n, sightings_.data(), false};
+  sample_.left_rad_s = ctx.wheels.left_rad_s;
+  sample_.right_rad_s = ctx.wheels.right_rad_s;
+  sample_.decision_us = ctx.decision_us;
+  sample_.stale_frames = ctx.stale_frames;
+}
+
+PresenceSample::PresenceSample(std::uint32_t robot_id, std::uint64_t session, std::uint32_t pid, std::string policy,
+                               const std::optional<scenario::Pose2>& pose)
+    : policy_(std::move(policy)) {
+  sample_.robot_id = robot_id;
+  sample_.session = session;
+  sample_.pid = pid;
+  sample_.policy = policy_.data();
+  if (pose) {
+    sample_.has_pose = true;
+    sample_.x_m = pose->x_m;
+    sample_.y_m = pose->y_m;
+    sample_.yaw_rad = pose->yaw_rad;
+  }
+}
+
+}  // namespace picket::robot

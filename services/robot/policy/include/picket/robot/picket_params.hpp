@@ -1,0 +1,46 @@
+// the picket policy's parameters: plain structs with commented defaults (the YAML keys come with
+// the strict config reader; until then these defaults are the policy)
+#pragma once
+
+#include "picket/robot/assignment.hpp"
+#include "picket/robot/blob_detector.hpp"
+#include "picket/robot/depth_obstacles.hpp"
+#include "picket/robot/explorer.hpp"
+#include "picket/robot/local_planner.hpp"
+#include "picket/robot/target_board.hpp"
+#include "picket/robot/wedge_escape.hpp"
+
+namespace picket::robot {
+
+// keeping the standoff and telling a dropout from a loss
+struct PursuitParams {
+  double standoff_m{1.8};           // depth of the target's near face to hold (thesis Table 4)
+  double hold_band_m{0.12};         // within this of the standoff: "stop" (holding)
+  double gain_per_s{0.9};           // forward speed per metre of standoff error
+  double feedforward{1.0};          // share of the target's radial speed added to the command
+  double max_speed_m_s{0.45};       // pursuit speed limit (intruders drive up to 0.22 m/s)
+  double dropout_s{0.6};            // unseen this long: lost (before that: followed by prediction)
+  double search_speed_m_s{0.3};     // driving to where a lost target was
+  double arrive_radius_m{1.2};      // this near the remembered position: turn toward its side
+  double search_turn_rad_s{0.8};    // turning to look for it
+  double camera_forward_m{0.05};    // camera ahead of the robot origin (sightings are placed with it)
+  double centre_offset_m{0.2};      // target centre beyond its near face
+};
+
+// everything the picket policy is built from
+struct PicketParams {
+  PursuitParams pursuit;            // standoff and search
+  double claim_expiry_s{0.2};       // a teammate's claim older than this (sim time, ~3 periods) is dead
+  double teammate_radius_m{0.3};    // a teammate's body, kept clear of like an obstacle
+  double teammate_horizon_m{3.0};   // teammates farther than this are not obstacles
+  BlobDetectorConfig blobs;         // specks, depth percentile
+  DepthObstacleConfig depth;        // depth-image obstacles
+  BodyGeometry body;                // Pioneer 3-DX
+  PlannerConfig planner;            // local planner
+  EscapeConfig escape;              // wedge detection and escape
+  ExplorerConfig explorer;          // exploring with nothing to follow
+  BoardConfig board;                // world tracks of intruders
+  AssignmentConfig assignment;      // the shared assignment rule
+};
+
+}  // namespace picket::robot

@@ -1,0 +1,77 @@
+// the picket policy: every robot deciding alone on its own sensors and its teammates' claims.
+// Robust colour (HSV blobs), world tracks of intruders, the shared assignment rule, pursuit at the
+// standoff blended with obstacle avoidance, wedge escape, memory and directed search, exploration.
+// The braitenberg baseline shares everything but the avoidance (Webots' Pioneer 3-DX sample).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "picket/robot/blob_detector.hpp"
+#include "picket/robot/depth_obstacles.hpp"
+#include "picket/robot/explorer.hpp"
+#include "picket/robot/local_planner.hpp"
+#include "picket/robot/picket_params.hpp"
+#include "picket/robot/policy.hpp"
+#include "picket/robot/target_board.hpp"
+#include "picket/robot/wedge_escape.hpp"
+
+namespace picket::robot {
+
+// how the wheels avoid obstacles
+enum class Avoidance {
+  kPlanner,      // picket: VFH-like heading choice, teammates as obstacles, wedge escape
+  kBraitenberg,  // baseline: Webots' Pioneer 3-DX sample (weights 150, 200, 300, 600, mirrored)
+};
+
+// Colour classes for HSV: a thesis_rgb class with an HSV preset of its name becomes that preset
+// (picket always judges by hue); HSV classes and classes without a preset stay as given.
+std::vector<ColourClass> hsv_colour_classes(const std::vector<ColourClass>& classes);
+
+class PicketPolicy : public Policy {
+ public:
+  // `config`: colours, wheel limit and masks come from it (validated); `params`: the rest
+  PicketPolicy(const PolicyConfig& config, PicketParams params = {}, Avoidance avoidance = Avoidance::kPlanner);
+
+  std::string_view name() const override { return avoidance_ == Avoidance::kPlanner ? "picket" : "braitenberg"; }
+  void observe_fleet(std::uint32_t self_id, std::span<const PeerClaim> claims) override;
+  Decision decide(const SonarScan& sonar, const ImageView& image) override;
+  std::span<const cv::Mat> masks() const override { return detector_.masks(); }
+  std::uint64_t bad_frames() const override { return bad_frames_; }
+
+  // the intruder tracks this robot knows of (after the last decide)
+  const std::vector<Track>& tracks() const { return board_.tracks(); }
+  // id of the track it is assigned to (0: none)
+  std::uint32_t assigned_track() const { return assigned_id_; }
+  // escapes started so far
+  unsigned escapes() const { return escape_.escapes(); }
+  const PicketParams& params() const { return params_; }
+
+ private:
+  struct Goal {
+    double heading_rad{0.0};
+    double speed_m_s{0.0};
+  };
+  std::vector<PeerClaim> live_peers(double now_s) const;
+  WheelCommand braitenberg(const SonarScan& sonar, const Goal& goal, Mode& mode);
+
+  PolicyConfig config_;
+  PicketParams params_;
+  Avoidance avoidance_;
+  BlobDetector detector_;
+  TargetBoard board_;
+  ObstacleMemory obstacles_;
+  WedgeEscape escape_;
+  Explorer explorer_;
+  std::uint32_t self_id_{0};
+  std::vector<PeerClaim> claims_;
+  std::vector<DepthPoint> depth_points_;
+  std::uint64_t bad_frames_{0};
+  std::uint32_t assigned_id_{0};
+  double last_heading_rad_{0.0};
+  double lost_side_{1.0};            // +1: the target was last seen on the left
+  double last_bearing_rad_{0.0};
+  enum class BraitenbergState { kForward, kLeft, kRight } braitenberg_state_{BraitenbergState::kForward};
+};
+
+}  // namespace picket::robot

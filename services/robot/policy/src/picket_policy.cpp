@@ -1,0 +1,333 @@
+// the picket policy's frame: perceive, place, merge, assign, choose a goal, avoid, drive
+#include "picket/robot/picket_policy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "picket/robot/assignment.hpp"
+
+namespace picket::robot {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+// a claim stamped this far ahead of our own frame comes from another run of the sim: ignored
+constexpr double kFutureClaimS = 1.0;
+constexpr int kTeammatePoints = 8;  // points on a teammate's circle
+
+// Webots' Pioneer 3-DX sample (pioneer3dx_collision_avoidance.c): weights of so0..so7 on the
+// left wheel (first four) and on the right wheel (last four), a sensor counts below 1 m, a wheel
+// weight above 100 turns the robot on the spot at 0.7 MAX_SPEED
+constexpr std::array<double, kSonarCount> kBraitenbergLeft{150, 200, 300, 600, 0, 0, 0, 0};
+constexpr std::array<double, kSonarCount> kBraitenbergRight{0, 0, 0, 0, 600, 300, 200, 150};
+constexpr double kBraitenbergMinDistanceM = 1.0;
+constexpr double kBraitenbergThreshold = 100.0;
+constexpr double kBraitenbergTurnFraction = 0.7;
+
+const PolicyConfig& validated(const PolicyConfig& config) {
+  validate(config);
+  return config;
+}
+
+}  // namespace
+
+std::vector<ColourClass> hsv_colour_classes(const std::vector<ColourClass>& classes) {
+  std::vector<ColourClass> out = classes;
+  for (ColourClass& c : out) {
+    if (c.method != ColourMethod::kThesisRgb) continue;
+    if (const auto hsv = hsv_preset(c.name)) {
+      c.method = ColourMethod::kHsv;
+      c.hsv = *hsv;
+    }
+  }
+  return out;
+}
+
+PicketPolicy::PicketPolicy(const PolicyConfig& config, PicketParams params, Avoidance avoidance)
+    : config_(validated(config)),
+      params_(params),
+      avoidance_(avoidance),
+      detector_(hsv_colour_classes(config_.perception.colour_classes),
+                [&] {
+                  BlobDetectorConfig b = params.blobs;
+                  b.produce_masks = b.produce_masks || config_.perception.produce_masks;
+                  return b;
+                }()),
+      board_(params.board),
+      obstacles_(params.planner, params.body),
+      escape_(params.escape),
+      explorer_(params.explorer) {}
+
+void PicketPolicy::observe_fleet(std::uint32_t self_id, std::span<const PeerClaim> claims) {
+  self_id_ = self_id;
+  claims_.assign(claims.begin(), claims.end());
+}
+
+std::vector<PeerClaim> PicketPolicy::live_peers(double now_s) const {
+  std::vector<PeerClaim> out;
+  for (const PeerClaim& c : claims_) {
+    if (c.robot_id == self_id_) continue;
+    const double age = now_s - c.sim_time_s;
+    if (age > params_.claim_expiry_s || age < -kFutureClaimS) continue;
+    out.push_back(c);
+  }
+  std::sort(out.begin(), out.end(), [](const PeerClaim& a, const PeerClaim& b) { return a.robot_id < b.robot_id; });
+  return out;
+}
+
+Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
+  Decision out;
+  out.frame = sonar.frame;
+  out.sim_time_s = sonar.sim_time_s;
+  const double now = sonar.sim_time_s;
+  const PursuitParams& pursuit = params_.pursuit;
+  const bool has_pose = sonar.has_odom && std::isfinite(sonar.odom_x_m) && std::isfinite(sonar.odom_y_m) &&
+                        std::isfinite(sonar.odom_yaw_rad);
+  const Pose pose{sonar.odom_x_m, sonar.odom_y_m, sonar.odom_yaw_rad};
+
+  // 1. perception: one sighting per blob
+  out.segmented = true;
+  out.image_valid = detector_.detect(image, out.sightings);
+  if (!out.image_valid) ++bad_frames_;
+  std::vector<double> bearings(out.sightings.size(), std::numeric_limits<double>::quiet_NaN());
+  std::vector<SeenIntruder> own;
+  std::vector<std::size_t> own_sighting;
+  for (std::size_t i = 0; i < out.sightings.size(); ++i) {
+    const ColourSighting& s = out.sightings[i];
+    if (image.has_intrinsics()) bearings[i] = image.bearing_of_column(s.centroid_x_px);
+    if (!has_pose || !s.distance_m) continue;
+    if (auto at = place_sighting(pose.x_m, pose.y_m, pose.yaw_rad, *s.distance_m, bearings[i], pursuit.camera_forward_m,
+                                 pursuit.centre_offset_m)) {
+      own.push_back({s.name, *at, now, self_id_});
+      own_sighting.push_back(i);
+    }
+  }
+
+  // 2. teammates' sightings into the board; 3. the shared assignment rule
+  const std::vector<PeerClaim> peers = live_peers(now);
+  std::vector<SeenIntruder> peer_seen;
+  for (std::size_t p = 0; p < peers.size(); ++p) {
+    const PeerClaim& c = peers[p];
+    if (!c.has_pose) continue;
+    for (const PeerSighting& s : c.sightings) {
+      if (auto at = place_sighting(c.x_m, c.y_m, c.yaw_rad, s.distance_m, s.bearing_rad, pursuit.camera_forward_m,
+                                   pursuit.centre_offset_m)) {
+        peer_seen.push_back({s.colour, *at, c.sim_time_s, c.robot_id});
+      }
+    }
+  }
+  const std::optional<WorldPoint> assigned_before = [&]() -> std::optional<WorldPoint> {
+    for (const Track& t : board_.tracks()) {
+      if (t.id == assigned_id_) return t.predicted(now, 1.0);
+    }
+    return std::nullopt;
+  }();
+  const std::vector<std::size_t> own_tracks = board_.update(now, own, peer_seen);
+  const std::vector<Track>& tracks = board_.tracks();
+
+  std::optional<std::size_t> mine;
+  if (has_pose) {
+    std::vector<WorldPoint> targets;
+    targets.reserve(tracks.size());
+    for (const Track& t : tracks) targets.push_back(t.predicted(now, 1.0));
+    std::vector<Agent> agents;
+    Agent self;
+    self.id = self_id_;
+    self.at = {pose.x_m, pose.y_m};
+    self.following = assigned_before;
+    self.sees = own_tracks;
+    agents.push_back(std::move(self));
+    for (std::size_t p = 0; p < peers.size(); ++p) {
+      const PeerClaim& c = peers[p];
+      if (!c.has_pose || !c.active) continue;
+      Agent a;
+      a.id = c.robot_id;
+      a.at = {c.x_m, c.y_m};
+      if (!c.target.empty()) {
+        a.following = place_sighting(c.x_m, c.y_m, c.yaw_rad, c.target_distance_m, c.target_bearing_rad,
+                                     pursuit.camera_forward_m, pursuit.centre_offset_m);
+      }
+      for (const SeenIntruder& s : peer_seen) {
+        if (s.seer != c.robot_id) continue;
+        const int t = board_.find(s.colour, s.at);
+        if (t >= 0) a.sees.push_back(static_cast<std::size_t>(t));
+      }
+      agents.push_back(std::move(a));
+    }
+    mine = assign_targets(agents, targets, params_.assignment)[0];
+  }
+  // without a pose there is no shared frame and no track: the blob branch below approaches
+  assigned_id_ = mine ? tracks[*mine].id : 0;
+
+  // 4. obstacles: sonar, depth image, teammates
+  obstacles_.begin_frame(now, has_pose, pose);
+  obstacles_.add_sonar(sonar);
+  depth_obstacle_points(image, params_.depth, depth_points_);
+  for (const DepthPoint& d : depth_points_) obstacles_.add_local({d.x_m, d.y_m});
+  if (has_pose) {
+    const double c = std::cos(pose.yaw_rad);
+    const double s = std::sin(pose.yaw_rad);
+    for (const PeerClaim& p : peers) {
+      if (!p.has_pose) continue;
+      const double dx = p.x_m - pose.x_m;
+      const double dy = p.y_m - pose.y_m;
+      if (std::hypot(dx, dy) > params_.teammate_horizon_m) continue;
+      for (int k = 0; k < kTeammatePoints; ++k) {
+        const double a = 2.0 * kPi * k / kTeammatePoints;
+        const double wx = dx + params_.teammate_radius_m * std::cos(a);
+        const double wy = dy + params_.teammate_radius_m * std::sin(a);
+        obstacles_.add_transient({c * wx + s * wy, -s * wx + c * wy});
+      }
+    }
+  }
+  const std::vector<LocalPoint>& points = obstacles_.points();
+
+  // 5. the goal: pursue, follow by prediction through a dropout, search, or explore
+  Goal goal;
+  Mode mode = Mode::kNavigate;
+  auto pursue = [&](double bearing, double distance, const Track* track) {
+    const double err = distance - pursuit.standoff_m;
+    double radial = 0.0;
+    if (track != nullptr && has_pose) {
+      radial = track->vx_m_s * std::cos(pose.yaw_rad + bearing) + track->vy_m_s * std::sin(pose.yaw_rad + bearing);
+    }
+    goal.heading_rad = bearing;
+    goal.speed_m_s = std::clamp(pursuit.feedforward * radial + pursuit.gain_per_s * err, -params_.planner.max_reverse_m_s,
+                                pursuit.max_speed_m_s);
+    mode = std::abs(err) <= pursuit.hold_band_m ? Mode::kStop : Mode::kPursue;
+    out.target_distance_m = distance;
+    out.target_bearing_rad = bearing;
+  };
+  if (mine) {
+    const Track& t = tracks[*mine];
+    out.target = t.colour;
+    // this robot's own nearest blob of that track, if it sees it
+    std::optional<std::size_t> blob;
+    for (std::size_t k = 0; k < own_tracks.size(); ++k) {
+      if (own_tracks[k] != *mine) continue;
+      const std::size_t i = own_sighting[k];
+      if (!blob || *out.sightings[i].distance_m < *out.sightings[*blob].distance_m) blob = i;
+    }
+    if (blob && std::isfinite(bearings[*blob])) {
+      last_bearing_rad_ = bearings[*blob];
+      lost_side_ = last_bearing_rad_ >= 0.0 ? 1.0 : -1.0;
+      pursue(bearings[*blob], *out.sightings[*blob].distance_m, &t);
+    } else {
+      const WorldPoint p = t.predicted(now, 2.0);
+      const double dx = p.x_m - pose.x_m;
+      const double dy = p.y_m - pose.y_m;
+      const double heading = wrap_angle(std::atan2(dy, dx) - pose.yaw_rad);
+      const double centre = std::hypot(dx, dy);
+      const double face = std::max(0.0, centre - pursuit.centre_offset_m - pursuit.camera_forward_m);
+      if (t.self_last_seen_s >= 0.0 && now - t.self_last_seen_s <= pursuit.dropout_s) {
+        pursue(heading, face, &t);  // a dropout, not a loss
+      } else {
+        mode = Mode::kSearch;
+        out.target_distance_m = face;
+        out.target_bearing_rad = heading;
+        if (centre > pursuit.arrive_radius_m) {
+          goal = {heading, pursuit.search_speed_m_s};
+        } else {
+          goal = {lost_side_ * 0.5 * kPi, 0.0};  // where it was: turn toward the side it left
+        }
+      }
+    }
+  } else {
+    // nothing assigned. Without odometry: the nearest measured blob, by its own bearing and depth.
+    // A blob too far for a depth reading is approached. Else explore.
+    std::optional<std::size_t> near;
+    std::optional<std::size_t> far;
+    for (std::size_t i = 0; i < out.sightings.size(); ++i) {
+      if (!std::isfinite(bearings[i])) continue;
+      if (out.sightings[i].distance_m) {
+        if (!near || *out.sightings[i].distance_m < *out.sightings[*near].distance_m) near = i;
+      } else if (!far || out.sightings[i].total_pixels() > out.sightings[*far].total_pixels()) {
+        far = i;
+      }
+    }
+    if (!has_pose && near) {
+      out.target = out.sightings[*near].name;
+      lost_side_ = bearings[*near] >= 0.0 ? 1.0 : -1.0;
+      pursue(bearings[*near], *out.sightings[*near].distance_m, nullptr);
+    } else if (far && (tracks.empty() || !has_pose)) {
+      goal = {bearings[*far], pursuit.search_speed_m_s};
+      mode = Mode::kSearch;
+    } else {
+      goal = {explorer_.goal_heading(now, has_pose, pose, points, params_.body, params_.planner),
+              params_.explorer.speed_m_s};
+      mode = Mode::kNavigate;
+    }
+  }
+
+  // 6. the wheels
+  const double max_wheel = config_.drive.max_wheel_speed_rad_s;
+  if (avoidance_ == Avoidance::kPlanner) {
+    double v = 0.0;
+    double w = 0.0;
+    if (auto esc = escape_.update(now, has_pose, pose, sonar, points, goal.heading_rad, params_.body, params_.planner)) {
+      mode = Mode::kEscape;
+      v = esc->speed_m_s;
+      w = esc->turn_rad_s;
+      explorer_.reset_commitment();
+    } else {
+      const PlannedMotion m = plan_motion(points, goal.heading_rad, goal.speed_m_s, last_heading_rad_, params_.body,
+                                          params_.planner);
+      last_heading_rad_ = m.heading_rad;
+      v = m.speed_m_s;
+      w = m.turn_rad_s;
+    }
+    escape_.commanded(v, w);
+    out.wheels = wheels_for(v, w, params_.body, max_wheel);
+  } else {
+    out.wheels = braitenberg(sonar, goal, mode);
+  }
+  if (has_pose) explorer_.visit(pose);
+  out.mode = mode;
+  return out;
+}
+
+WheelCommand PicketPolicy::braitenberg(const SonarScan& sonar, const Goal& goal, Mode& mode) {
+  const double max_speed = config_.drive.max_wheel_speed_rad_s;
+  double left = 0.0;
+  double right = 0.0;
+  for (std::size_t i = 0; i < kSonarCount; ++i) {
+    const double d = sonar.range_m[i];
+    if (!std::isfinite(d) || d >= kBraitenbergMinDistanceM) continue;  // no echo or far: no weight
+    const double modifier = 1.0 - std::max(d, 0.0) / kBraitenbergMinDistanceM;
+    left += kBraitenbergLeft[i] * modifier;
+    right += kBraitenbergRight[i] * modifier;
+  }
+  const bool left_blocked = left > kBraitenbergThreshold;
+  const bool right_blocked = right > kBraitenbergThreshold;
+  switch (braitenberg_state_) {
+    case BraitenbergState::kForward:
+      if (left_blocked) {
+        braitenberg_state_ = BraitenbergState::kLeft;
+      } else if (right_blocked) {
+        braitenberg_state_ = BraitenbergState::kRight;
+      }
+      break;
+    case BraitenbergState::kLeft:
+    case BraitenbergState::kRight:
+      if (!left_blocked && !right_blocked) braitenberg_state_ = BraitenbergState::kForward;
+      break;
+  }
+  const double turn = kBraitenbergTurnFraction * max_speed;
+  if (braitenberg_state_ == BraitenbergState::kLeft) {
+    mode = Mode::kNavigate;
+    return {turn, -turn};  // obstacle on the left: spin right
+  }
+  if (braitenberg_state_ == BraitenbergState::kRight) {
+    mode = Mode::kNavigate;
+    return {-turn, turn};
+  }
+  // free: the pursuit's goal, steered directly
+  const PlannerConfig& p = params_.planner;
+  const double w = std::clamp(p.turn_gain * wrap_angle(goal.heading_rad), -p.max_turn_rad_s, p.max_turn_rad_s);
+  const double alignment = std::clamp(1.0 - std::abs(goal.heading_rad) / p.turn_in_place_rad, 0.0, 1.0);
+  const double v = goal.speed_m_s >= 0.0 ? std::min(goal.speed_m_s, p.max_speed_m_s) * alignment
+                                         : std::max(goal.speed_m_s, -p.max_reverse_m_s);
+  return wheels_for(v, w, params_.body, max_speed);
+}
+
+}  // namespace picket::robot

@@ -1,0 +1,274 @@
+// the picket and braitenberg policies on constructed frames and claim sets
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "picket/robot/frame_freshness.hpp"
+#include "picket/robot/picket_policy.hpp"
+
+#include "../robot_test_support.hpp"
+
+namespace picket::robot {
+namespace {
+
+using test::TestFrame;
+constexpr double kFx = 147.0;  // 160 px over 57 degrees
+constexpr double kPeriod = 0.064;
+
+// a clear 160x120 view with a blue blob centred on column `centre` at `depth_mm`
+TestFrame blue_at(int centre, std::uint16_t depth_mm) {
+  TestFrame frame(160, 120, test::kFloorGrey, 0);
+  frame.fill(centre - 8, 40, 16, 30, test::kBluePaint, depth_mm);
+  return frame;
+}
+
+ImageView view_of(const TestFrame& frame) {
+  ImageView v = frame.view();
+  v.fx_px = kFx;
+  v.cx_px = 80.0;
+  return v;
+}
+
+SonarScan scan_at(std::uint64_t frame, double x, double y, double yaw) {
+  SonarScan s = test::clear_scan();
+  s.frame = frame;
+  s.sim_time_s = kPeriod * static_cast<double>(frame);
+  s.has_odom = true;
+  s.odom_x_m = x;
+  s.odom_y_m = y;
+  s.odom_yaw_rad = yaw;
+  return s;
+}
+
+// parameters for tests whose robot never moves: the progress judgement (wedge escape) is off
+PicketParams still_params() {
+  PicketParams p;
+  p.escape.window_s = 1e6;
+  return p;
+}
+
+double turn_of(const Decision& d) { return d.wheels.right_rad_s - d.wheels.left_rad_s; }  // + = left
+
+PeerClaim peer(std::uint32_t id, double t, double x, double y, double yaw) {
+  PeerClaim p;
+  p.robot_id = id;
+  p.sim_time_s = t;
+  p.has_pose = true;
+  p.x_m = x;
+  p.y_m = y;
+  p.yaw_rad = yaw;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("picket: pursues a blob beyond the standoff, backs off when it is nearer, holds at it", "[policy]") {
+  PicketPolicy policy(PolicyConfig{});
+  policy.observe_fleet(1, {});
+  const TestFrame far = blue_at(80, 4000);
+  Decision d = policy.decide(scan_at(1, 0, 0, 0), view_of(far));
+  CHECK(d.mode == Mode::kPursue);
+  REQUIRE(d.target);
+  CHECK(*d.target == "blue");
+  CHECK(d.wheels.left_rad_s > 0.5);
+  CHECK(d.wheels.right_rad_s > 0.5);
+  const TestFrame near = blue_at(80, 1200);
+  PicketPolicy backing(PolicyConfig{});
+  backing.observe_fleet(1, {});
+  d = backing.decide(scan_at(2, 0, 0, 0), view_of(near));
+  CHECK(d.wheels.left_rad_s < -0.5);  // backing off
+  CHECK(d.wheels.right_rad_s < -0.5);
+  const TestFrame at = blue_at(80, 1800);
+  PicketPolicy holding(PolicyConfig{});
+  holding.observe_fleet(1, {});
+  d = holding.decide(scan_at(3, 0, 0, 0), view_of(at));
+  CHECK(d.mode == Mode::kStop);
+  CHECK(std::abs(d.wheels.left_rad_s) < 0.5);
+  REQUIRE(d.target_distance_m);
+  CHECK(*d.target_distance_m == Approx(1.8));
+}
+
+TEST_CASE("picket: a dropout of a few frames is not a loss", "[policy]") {
+  PicketPolicy policy(PolicyConfig{});
+  policy.observe_fleet(1, {});
+  const TestFrame seen = blue_at(80, 3000);
+  const TestFrame empty(160, 120, test::kFloorGrey, 0);
+  for (std::uint64_t f = 1; f <= 5; ++f) policy.decide(scan_at(f, 0, 0, 0), view_of(seen));
+  for (std::uint64_t f = 6; f <= 9; ++f) {
+    const Decision d = policy.decide(scan_at(f, 0, 0, 0), view_of(empty));
+    CHECK(d.mode == Mode::kPursue);
+    CHECK(d.target == std::optional<std::string>("blue"));
+  }
+}
+
+TEST_CASE("picket: search turns toward the side the target left, then goes where it was", "[policy]") {
+  for (int side : {+1, -1}) {
+    INFO("left on side " << side);
+    PicketPolicy policy(PolicyConfig{}, still_params());
+    policy.observe_fleet(1, {});
+    // the blob at the image edge on that side, 2 m away (just about the standoff)
+    const TestFrame edge = blue_at(side > 0 ? 12 : 148, 1850);
+    const TestFrame empty(160, 120, test::kFloorGrey, 0);
+    std::uint64_t f = 1;
+    for (; f <= 3; ++f) policy.decide(scan_at(f, 0, 0, 0), view_of(edge));
+    // gone: after the dropout time it searches, turning toward that side
+    Decision d;
+    for (; f <= 30; ++f) d = policy.decide(scan_at(f, 0, 0, 0), view_of(empty));
+    CHECK(d.mode == Mode::kSearch);
+    CHECK(d.target == std::optional<std::string>("blue"));
+    CHECK(turn_of(d) * side > 0.5);
+  }
+}
+
+TEST_CASE("picket: two robots with the same claims split two intruders of one colour", "[policy]") {
+  // robots 1 and 2 side by side, facing +x; blue intruders at (6, 1.5) and (6, -1.5)
+  const double yaw = 0.0;
+  auto bearing_to = [&](double rx, double ry, double tx, double ty) { return std::atan2(ty - ry, tx - rx) - yaw; };
+  auto column_of = [](double bearing) { return static_cast<int>(std::lround(80.0 - kFx * std::tan(bearing) - 0.5)); };
+  auto frame_for = [&](double rx, double ry) {
+    TestFrame f(160, 120, test::kFloorGrey, 0);
+    for (double ty : {1.5, -1.5}) {
+      const double b = bearing_to(rx + 0.05, ry, 6.0, ty);
+      const double depth = (std::hypot(6.0 - rx - 0.05, ty - ry) - 0.2) * std::cos(b);
+      f.fill(column_of(b) - 4, 40, 8, 30, test::kBluePaint, static_cast<std::uint16_t>(depth * 1000.0));
+    }
+    return f;
+  };
+  const TestFrame f1 = frame_for(0.0, 1.0);
+  const TestFrame f2 = frame_for(0.0, -1.0);
+  PicketPolicy r1(PolicyConfig{});
+  PicketPolicy r2(PolicyConfig{});
+  Decision d1;
+  Decision d2;
+  std::vector<PeerClaim> c1;
+  std::vector<PeerClaim> c2;
+  for (std::uint64_t f = 1; f <= 6; ++f) {
+    r1.observe_fleet(1, c2);
+    r2.observe_fleet(2, c1);
+    d1 = r1.decide(scan_at(f, 0.0, 1.0, yaw), view_of(f1));
+    d2 = r2.decide(scan_at(f, 0.0, -1.0, yaw), view_of(f2));
+    // each robot's claim as the other hears it
+    auto claim_of = [&](std::uint32_t id, const Decision& d, const TestFrame& frame, double y) {
+      PeerClaim p = peer(id, d.sim_time_s, 0.0, y, yaw);
+      p.target = d.target.value_or("");
+      p.target_distance_m = d.target_distance_m.value_or(NAN);
+      p.target_bearing_rad = d.target_bearing_rad.value_or(NAN);
+      p.following = d.mode == Mode::kPursue || d.mode == Mode::kStop;
+      for (const ColourSighting& s : d.sightings) {
+        p.sightings.push_back({s.name, s.distance_m.value_or(NAN), view_of(frame).bearing_of_column(s.centroid_x_px)});
+      }
+      return p;
+    };
+    c1 = {claim_of(1, d1, f1, 1.0)};
+    c2 = {claim_of(2, d2, f2, -1.0)};
+  }
+  REQUIRE(d1.target_bearing_rad);
+  REQUIRE(d2.target_bearing_rad);
+  REQUIRE(r1.tracks().size() == 2);
+  CHECK(r1.assigned_track() != 0);
+  // robot 1 (north) follows the northern intruder (bearing left), robot 2 the southern
+  CHECK(*d1.target_bearing_rad > 0.0);
+  CHECK(*d2.target_bearing_rad < 0.0);
+}
+
+TEST_CASE("picket: a stale claim is ignored and its intruder taken over", "[policy]") {
+  // robot 2 claims to follow the only intruder, but its claim is 1 s old: robot 1 takes it
+  // (one follower per intruder here, so robot 1 cannot be a backup)
+  const TestFrame seen = blue_at(80, 3000);
+  PicketParams one = still_params();
+  one.assignment.max_followers = 1;
+  PicketPolicy r1(PolicyConfig{}, one);
+  PeerClaim old = peer(2, 0.0, 2.8, 0.0, 0.0);  // right next to the intruder (3.25 m ahead of r1)
+  old.target = "blue";
+  old.target_distance_m = 0.2;
+  old.target_bearing_rad = 0.0;
+  old.following = true;
+  old.sightings.push_back({"blue", 0.2, 0.0});
+  const std::vector<PeerClaim> claims{old};
+  r1.observe_fleet(1, claims);
+  // fresh (frame 2, 0.128 s): robot 2 is far nearer and keeps it; robot 1 has nothing to follow
+  Decision d = r1.decide(scan_at(2, 0, 0, 0), view_of(seen));
+  CHECK_FALSE(d.target.has_value());
+  // 1 s later the claim is dead: robot 1 is the follower, and it is the only one
+  r1.observe_fleet(1, claims);
+  d = r1.decide(scan_at(16, 0, 0, 0), view_of(seen));
+  CHECK(d.mode == Mode::kPursue);
+  CHECK(d.target == std::optional<std::string>("blue"));
+}
+
+TEST_CASE("picket: a spare robot far from every intruder explores instead of piling on", "[policy]") {
+  PicketPolicy r3(PolicyConfig{});
+  // robots 1 and 2 follow the one intruder near (10, 0); robot 3 is 9 m away and sees nothing
+  PeerClaim p1 = peer(1, 0.064, 8.0, 0.0, 0.0);
+  p1.target = "blue";
+  p1.target_distance_m = 1.75;
+  p1.target_bearing_rad = 0.0;
+  p1.following = true;
+  p1.sightings.push_back({"blue", 1.75, 0.0});
+  PeerClaim p2 = peer(2, 0.064, 8.0, 1.0, 0.0);
+  p2.target = "blue";
+  const std::vector<PeerClaim> claims{p1, p2};
+  r3.observe_fleet(3, claims);
+  const TestFrame empty(160, 120, test::kFloorGrey, 0);
+  const Decision d = r3.decide(scan_at(1, 1.0, 0.0, 0.0), view_of(empty));
+  CHECK_FALSE(d.target.has_value());
+  CHECK(d.mode == Mode::kNavigate);
+  CHECK(d.wheels.left_rad_s > 0.5);  // exploring, driving
+}
+
+TEST_CASE("picket: a wall straight ahead is not driven into", "[policy]") {
+  PicketPolicy policy(PolicyConfig{});
+  policy.observe_fleet(1, {});
+  // so2..so5 see a wall 0.35 m ahead of the front sonars; the image sees nothing
+  SonarScan s = scan_at(1, 0, 0, 0);
+  for (std::size_t i = 2; i <= 5; ++i) s.range_m[i] = 0.2;
+  const TestFrame empty(160, 120, test::kFloorGrey, 0);
+  const Decision d = policy.decide(s, view_of(empty));
+  const double forward = 0.5 * (d.wheels.left_rad_s + d.wheels.right_rad_s);
+  CHECK(forward < 0.1);
+  CHECK(std::abs(turn_of(d)) > 1.0);
+}
+
+TEST_CASE("braitenberg: an obstacle on the left spins right at 0.7 MAX_SPEED; free space pursues", "[policy]") {
+  PicketPolicy policy(PolicyConfig{}, PicketParams{}, Avoidance::kBraitenberg);
+  CHECK(policy.name() == "braitenberg");
+  policy.observe_fleet(1, {});
+  SonarScan s = scan_at(1, 0, 0, 0);
+  s.range_m[3] = 0.5;  // so3 (600) at 0.5 m: 300 > 100
+  const TestFrame far = blue_at(80, 4000);
+  Decision d = policy.decide(s, view_of(far));
+  CHECK(d.wheels.left_rad_s == Approx(0.7 * 5.24));
+  CHECK(d.wheels.right_rad_s == Approx(-0.7 * 5.24));
+  d = policy.decide(scan_at(2, 0, 0, 0), view_of(far));
+  CHECK(d.mode == Mode::kPursue);
+  CHECK(d.wheels.left_rad_s > 0.5);
+  CHECK(d.wheels.right_rad_s > 0.5);
+}
+
+TEST_CASE("make_policy knows picket (the default), braitenberg and thesis", "[policy]") {
+  CHECK(make_policy("picket", PolicyConfig{})->name() == "picket");
+  CHECK(make_policy("braitenberg", PolicyConfig{})->name() == "braitenberg");
+  CHECK(make_policy("thesis", PolicyConfig{})->name() == "thesis");
+  CHECK_THROWS_AS(make_policy("nope", PolicyConfig{}), std::invalid_argument);
+}
+
+TEST_CASE("freshness: a frame behind the newest sim time heard slows, then stops, and is counted", "[policy]") {
+  FrameFreshness f(FreshnessConfig{0.25, 0.5, 2.0});
+  CHECK_FALSE(f.judge(1.0).stale);
+  f.heard(1.3);
+  const Freshness slow = f.judge(1.0);
+  CHECK(slow.stale);
+  CHECK(slow.age_s == Approx(0.3));
+  CHECK(slow.speed_scale == Approx(0.8));
+  f.heard(1.6);
+  CHECK(f.judge(1.05).speed_scale == Approx(0.0));
+  CHECK(f.stale_frames() == 2);
+  CHECK_FALSE(f.judge(1.6).stale);
+  // a restarted sim: its clock starts over, the old newest time is forgotten
+  f.heard(10.0);
+  CHECK_FALSE(f.judge(0.064).stale);
+  CHECK_FALSE(f.judge(0.128).stale);
+  CHECK(f.judge(std::numeric_limits<double>::quiet_NaN()).stale);
+}
+
+}  // namespace picket::robot
