@@ -2,7 +2,10 @@
 #include <signal.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <map>
 #include <set>
 #include <thread>
@@ -43,20 +46,52 @@ struct ClaimLog {
 };
 
 // a lockstep sim on a shipped scenario, its robots as real processes, polled until the sim ends
+// the sim time at which each robot (by id) claims to follow `intruder` (pursue or stop), by frame
+std::map<std::uint64_t, std::set<std::uint32_t>> followers_by_frame(const ClaimLog& log, const std::string& intruder) {
+  std::map<std::uint64_t, std::set<std::uint32_t>> out;
+  for (const auto& [id, frames] : log.claims) {
+    for (const auto& [f, c] : frames) {
+      if (c.target == intruder && (c.mode == "pursue" || c.mode == "stop")) out[f].insert(id);
+    }
+  }
+  return out;
+}
+
+// the longest run of consecutive truth samples (in sim seconds) in which `body` touches anything
+double longest_contact_s(const Observer& obs, const std::string& body) {
+  double longest = 0.0;
+  double since = -1.0;
+  for (const SeenTruth& t : obs.truths()) {
+    bool touching = false;
+    for (const auto& [a, b] : t.contacts) touching = touching || a == body || b == body;
+    if (touching && since < 0.0) since = t.sim_time_s;
+    if (!touching) since = -1.0;
+    if (since >= 0.0) longest = std::max(longest, t.sim_time_s - since);
+  }
+  return longest;
+}
+
 struct LockstepRun {
-  LockstepRun(const std::string& scenario, std::vector<std::uint32_t> ids, double duration_s)
+  LockstepRun(const std::string& scenario, std::vector<std::uint32_t> ids, double duration_s,
+              const std::string& policy = "thesis")
       : tag(isolate_dds()), dir(make_temp_dir("picket-robot-test")), observer(participant), claims(participant) {
+    const std::string path = scenario.find('/') == std::string::npos ? scenario_path(scenario) : scenario;
     sim = std::make_unique<ChildProcess>(
-        std::vector<std::string>{bin_path("picket-sim"), "--scenario", scenario_path(scenario), "--clock",
+        std::vector<std::string>{bin_path("picket-sim"), "--scenario", path, "--clock",
                                  "lockstep", "--wait-robots", std::to_string(ids.size()), "--duration",
                                  std::to_string(duration_s)},
         dir + "/sim.log");
     REQUIRE(observer.wait_matched(10s));
     for (std::uint32_t id : ids) {
       robots.push_back(std::make_unique<ChildProcess>(
-          std::vector<std::string>{bin_path("picket-robot"), "--id", std::to_string(id)},
+          std::vector<std::string>{bin_path("picket-robot"), "--id", std::to_string(id), "--policy", policy},
           dir + "/robot" + std::to_string(id) + ".log"));
     }
+  }
+  // polls truth and claims once
+  void poll() {
+    observer.poll();
+    claims.poll();
   }
   // polls truth and claims while the sim runs; true when it finished by itself
   bool run_to_end(std::chrono::seconds timeout) {
@@ -179,10 +214,10 @@ TEST_CASE("robot process: a duplicate id exits non-zero, a lost sim is waited fo
                                                        picket::wire::Profile::kCommand);
   const std::vector<std::string> sim_argv{bin_path("picket-sim"), "--scenario", scenario_path("open_field.yaml")};
   auto sim = std::make_unique<ChildProcess>(sim_argv, dir + "/sim1.log");
-  ChildProcess robot({bin_path("picket-robot"), "--id", "1"}, dir + "/robot.log");
+  ChildProcess robot({bin_path("picket-robot"), "--id", "1", "--policy", "thesis"}, dir + "/robot.log");
   REQUIRE(obs.wait_event(picket_msg_EVENT_SPAWNED, 1, 10s));
 
-  ChildProcess second({bin_path("picket-robot"), "--id", "1"}, dir + "/second.log");
+  ChildProcess second({bin_path("picket-robot"), "--id", "1", "--policy", "thesis"}, dir + "/second.log");
   CHECK(second.wait(10s) == 3);
   CHECK_THAT(read_file(dir + "/second.log"), Catch::Contains("already live"));
   CHECK(robot.running());
@@ -216,4 +251,131 @@ TEST_CASE("robot process: a duplicate id exits non-zero, a lost sim is waited fo
     std::this_thread::sleep_for(20ms);
   }
   CHECK(zero);
+}
+
+TEST_CASE("picket: in the thesis world both intruders are followed at once within 30 s of leaving the passage, "
+          "without a collision", "[robot][integration][picket]") {
+  LockstepRun run("thesis.yaml", {1, 2, 3, 4}, 85.0, "picket");
+  REQUIRE(run.run_to_end(900s));
+  const auto& truths = run.observer.truths();
+  REQUIRE(!truths.empty());
+  // the first sim time a robot is out of the passage (x > 15)
+  double exit_s = -1.0;
+  std::map<std::uint64_t, double> time_of;
+  for (const SeenTruth& t : truths) {
+    time_of[t.frame] = t.sim_time_s;
+    for (std::uint32_t id = 1; id <= 4 && exit_s < 0.0; ++id) {
+      const auto it = t.bodies.find("robot_" + std::to_string(id));
+      if (it != t.bodies.end() && it->second[0] > 15.0) exit_s = t.sim_time_s;
+    }
+  }
+  REQUIRE(exit_s > 0.0);
+  const auto blue = followers_by_frame(run.claims, "blue");
+  const auto green = followers_by_frame(run.claims, "green");
+  double both_s = -1.0;
+  std::size_t frames_after = 0;
+  std::size_t frames_both = 0;
+  for (const auto& [f, t] : time_of) {
+    const bool b = blue.count(f) != 0;
+    const bool g = green.count(f) != 0;
+    if (b && g && both_s < 0.0) both_s = t;
+    if (both_s >= 0.0) {
+      ++frames_after;
+      if (b && g) ++frames_both;
+    }
+  }
+  INFO("first robot out of the passage at " << exit_s << " s; both followed from " << both_s << " s; both followed in "
+                                            << frames_both << " of " << frames_after << " frames since");
+  REQUIRE(both_s > 0.0);
+  CHECK(both_s - exit_s < 30.0);
+  CHECK(frames_both >= frames_after * 8 / 10);
+  for (std::uint32_t id = 1; id <= 4; ++id) {
+    const std::string name = "robot_" + std::to_string(id);
+    INFO(name);
+    CHECK(longest_contact_s(run.observer, name) < 1.0);
+  }
+}
+
+TEST_CASE("picket: kill the only follower of one intruder and another robot takes it over", "[robot][integration][picket]") {
+  LockstepRun run("thesis.yaml", {1, 2, 3}, 110.0, "picket");
+  // wait until both intruders are followed, one of them by a single robot, for 3 s of sim time
+  const auto deadline = std::chrono::steady_clock::now() + 900s;
+  std::string lonely;
+  std::uint32_t victim = 0;
+  double since_s = -1.0;
+  while (victim == 0 && std::chrono::steady_clock::now() < deadline && !run.sim->wait(5ms)) {
+    run.poll();
+    if (run.observer.truths().empty()) continue;
+    // the newest frame every robot has claimed
+    std::uint64_t frame = UINT64_MAX;
+    for (std::uint32_t id = 1; id <= 3; ++id) {
+      const auto& c = run.claims.claims[id];
+      frame = std::min<std::uint64_t>(frame, c.empty() ? 0 : c.rbegin()->first);
+    }
+    if (frame == 0) continue;
+    std::map<std::string, std::vector<std::uint32_t>> followers;
+    for (std::uint32_t id = 1; id <= 3; ++id) {
+      const auto it = run.claims.claims[id].find(frame);
+      if (it == run.claims.claims[id].end()) continue;
+      if (it->second.mode == "pursue" || it->second.mode == "stop") followers[it->second.target].push_back(id);
+    }
+    const double now_s = run.observer.truths().back().sim_time_s;
+    std::string candidate;
+    for (const std::string name : {"blue", "green"}) {
+      if (followers[name].size() == 1 && !followers[name == "blue" ? "green" : "blue"].empty()) candidate = name;
+    }
+    if (candidate.empty() || candidate != lonely) {
+      lonely = candidate;
+      since_s = now_s;
+    } else if (now_s - since_s > 3.0) {
+      victim = followers[lonely][0];
+    }
+  }
+  INFO("intruder " << lonely << ", its only follower robot " << victim);
+  REQUIRE(victim != 0);
+  const double killed_s = run.observer.truths().back().sim_time_s;
+  run.robots[victim - 1]->signal(SIGKILL);
+  // another robot claims to follow it again
+  double again_s = -1.0;
+  const auto take_deadline = std::chrono::steady_clock::now() + 300s;
+  while (again_s < 0.0 && std::chrono::steady_clock::now() < take_deadline && !run.sim->wait(5ms)) {
+    run.poll();
+    for (const auto& [id, frames] : run.claims.claims) {
+      if (id == victim) continue;
+      for (auto it = frames.rbegin(); it != frames.rend(); ++it) {
+        if (it->second.target == lonely && (it->second.mode == "pursue" || it->second.mode == "stop")) {
+          for (const SeenTruth& t : run.observer.truths()) {
+            if (t.frame == it->first && t.sim_time_s > killed_s) again_s = t.sim_time_s;
+          }
+        }
+        break;
+      }
+    }
+    if (run.observer.truths().back().sim_time_s > killed_s + 20.0) break;
+  }
+  INFO("killed at " << killed_s << " s, followed again at " << again_s << " s");
+  REQUIRE(again_s > 0.0);
+  CHECK(again_s - killed_s < 4.0);
+}
+
+TEST_CASE("picket: a robot facing a wall backs away and never pushes it for a second", "[robot][integration][picket]") {
+  const std::string dir = make_temp_dir("picket-wall");
+  const std::string scenario = dir + "/wall.yaml";
+  {
+    std::ofstream out(scenario);
+    // a 6 x 4 m room; the robot 0.45 m from the east wall's inner face, facing it, nothing else
+    out << "name: wall_ahead\nduration_s: 15\narena:\n  size: [6, 4]\n"
+           "robots:\n  - {id: 1, start: {x: 5.35, y: 2.0, yaw_deg: 0}}\n";
+  }
+  LockstepRun run(scenario, {1}, 15.0, "picket");
+  REQUIRE(run.run_to_end(300s));
+  const auto& truths = run.observer.truths();
+  REQUIRE(truths.size() > 100);
+  double min_x = 1e9;
+  for (const SeenTruth& t : truths) min_x = std::min(min_x, t.bodies.at("robot_1")[0]);
+  const double contact = longest_contact_s(run.observer, "robot_1");
+  INFO("longest contact " << contact << " s, robot x from 5.35 down to " << min_x);
+  CHECK(contact < 1.0);
+  // it turned away and drove off: it is well clear of the wall (x < 4.8) at some point
+  CHECK(min_x < 4.8);
 }

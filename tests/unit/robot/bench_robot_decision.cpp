@@ -36,8 +36,10 @@ Stats run(const char* label, Policy& policy, bool moving) {
     frames.push_back(std::move(frame));
   }
   SonarScan scan = test::clear_scan();
-  scan.range_m[0] = 1.2;  // a wall on the left, something ahead-right: the planner has points
-  scan.range_m[5] = 2.0;
+  if (moving) {
+    scan.range_m[0] = 1.2;  // a wall on the left, something ahead-right: the planner has points
+    scan.range_m[5] = 2.0;  // (the thesis policy would stop looking at the camera: not for it)
+  }
   // three teammates' claims, each seeing both intruders
   std::vector<PeerClaim> peers;
   for (std::uint32_t id = 2; id <= 4; ++id) {
@@ -61,7 +63,7 @@ Stats run(const char* label, Policy& policy, bool moving) {
     view.cx_px = 80.0;
     scan.frame = static_cast<std::uint64_t>(i);
     scan.sim_time_s = 0.064 * i;
-    scan.has_odom = true;
+    scan.has_odom = moving;
     scan.odom_x_m = moving ? 0.01 * i : 0.0;
     scan.odom_yaw_rad = moving ? 0.002 * i : 0.0;
     for (PeerClaim& p : peers) p.sim_time_s = scan.sim_time_s;
