@@ -23,12 +23,23 @@ double wrap_angle(double rad) {
 
 void ObstacleMemory::clear() {
   world_.clear();
+  cells_.clear();
   local_.clear();
+}
+
+std::int64_t ObstacleMemory::cell_of(double x_m, double y_m) const {
+  constexpr std::int64_t kSpan = 1 << 24;
+  const auto cx = static_cast<std::int64_t>(std::floor(x_m / config_.memory_cell_m));
+  const auto cy = static_cast<std::int64_t>(std::floor(y_m / config_.memory_cell_m));
+  return (cx + kSpan / 2) * kSpan + (cy + kSpan / 2);
 }
 
 void ObstacleMemory::begin_frame(double sim_time_s, bool has_pose, const Pose& pose) {
   local_.clear();
-  if (!has_pose || (has_pose_ && sim_time_s < now_s_)) world_.clear();  // no frame, or the clock went back
+  if (!has_pose || (has_pose_ && sim_time_s < now_s_)) {  // no frame, or the clock went back
+    world_.clear();
+    cells_.clear();
+  }
   has_pose_ = has_pose;
   pose_ = pose;
   now_s_ = sim_time_s;
@@ -40,6 +51,8 @@ void ObstacleMemory::begin_frame(double sim_time_s, bool has_pose, const Pose& p
     return now_s_ - p.t_s > config_.memory_s ||
            std::hypot(p.x_m - pose.x_m, p.y_m - pose.y_m) > config_.memory_radius_m;
   });
+  cells_.clear();
+  for (std::size_t i = 0; i < world_.size(); ++i) cells_[cell_of(world_[i].x_m, world_[i].y_m)] = i;
   for (const Stamped& p : world_) {
     const double dx = p.x_m - pose.x_m;
     const double dy = p.y_m - pose.y_m;
@@ -49,11 +62,21 @@ void ObstacleMemory::begin_frame(double sim_time_s, bool has_pose, const Pose& p
 
 void ObstacleMemory::add_local(const LocalPoint& p) {
   if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m)) return;
-  local_.push_back(p);
-  if (!has_pose_) return;
+  if (!has_pose_) {
+    local_.push_back(p);
+    return;
+  }
   const double c = std::cos(pose_.yaw_rad);
   const double s = std::sin(pose_.yaw_rad);
-  world_.push_back({pose_.x_m + c * p.x_m - s * p.y_m, pose_.y_m + s * p.x_m + c * p.y_m, now_s_});
+  const Stamped w{pose_.x_m + c * p.x_m - s * p.y_m, pose_.y_m + s * p.x_m + c * p.y_m, now_s_};
+  // a cell already remembered is refreshed in place (a static wall seen every frame stays one point)
+  const auto [it, fresh] = cells_.try_emplace(cell_of(w.x_m, w.y_m), world_.size());
+  if (fresh) {
+    world_.push_back(w);
+    local_.push_back(p);  // (a refreshed cell is already in local_, from begin_frame)
+  } else {
+    world_[it->second] = w;
+  }
 }
 
 void ObstacleMemory::add_transient(const LocalPoint& p) {

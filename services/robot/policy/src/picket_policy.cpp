@@ -24,6 +24,22 @@ constexpr double kBraitenbergMinDistanceM = 1.0;
 constexpr double kBraitenbergThreshold = 100.0;
 constexpr double kBraitenbergTurnFraction = 0.7;
 
+// true when a live teammate stands within 2 m straight ahead (inside a lane of +-0.6 m)
+bool teammate_ahead(const std::vector<PeerClaim>& peers, bool has_pose, const Pose& pose) {
+  if (!has_pose) return false;
+  const double c = std::cos(pose.yaw_rad);
+  const double s = std::sin(pose.yaw_rad);
+  for (const PeerClaim& p : peers) {
+    if (!p.has_pose) continue;
+    const double dx = p.x_m - pose.x_m;
+    const double dy = p.y_m - pose.y_m;
+    const double ahead = c * dx + s * dy;
+    const double side = -s * dx + c * dy;
+    if (ahead > 0.0 && ahead < 2.0 && std::abs(side) < 0.6) return true;
+  }
+  return false;
+}
+
 const PolicyConfig& validated(const PolicyConfig& config) {
   validate(config);
   return config;
@@ -256,6 +272,8 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
       goal = {explorer_.goal_heading(now, has_pose, pose, points, params_.body, params_.planner),
               params_.explorer.speed_m_s};
       mode = Mode::kNavigate;
+      // a teammate just ahead blocks the way (a file of robots in a passage): wait, do not turn back
+      if (std::abs(goal.heading_rad) > 0.5 * kPi && teammate_ahead(peers, has_pose, pose)) goal = {0.0, 0.0};
     }
   }
 

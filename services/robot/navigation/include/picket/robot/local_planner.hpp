@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "picket/robot/sonar_scan.hpp"
@@ -45,6 +47,7 @@ struct PlannerConfig {
   double sonar_horizon_m{3.0};     // sonar echoes farther than this are ignored
   double memory_s{1.5};            // obstacle points are kept this long (odometry frame)
   double memory_radius_m{2.5};     // and only within this distance
+  double memory_cell_m{0.1};       // one remembered point per cell of this size (the newest)
   double stop_clearance_m{0.12};   // forward speed is 0 at this clearance ahead of the front face
   double slow_clearance_m{0.9};    // and full above this
   double free_clearance_m{0.55};   // a heading with less clearance is blocked
@@ -100,7 +103,9 @@ class ObstacleMemory {
   bool has_pose_{false};
   Pose pose_;
   double now_s_{0.0};
+  std::int64_t cell_of(double x_m, double y_m) const;
   std::vector<Stamped> world_;
+  std::unordered_map<std::int64_t, std::size_t> cells_;  // cell -> index in world_
   std::vector<LocalPoint> local_;
 };
 
