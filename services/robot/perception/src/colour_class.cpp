@@ -30,6 +30,10 @@ constexpr int kHsvMinValue = 20;
 constexpr HsvBounds kHsvBlue{100, 130, kHsvMinSaturation, 255, kHsvMinValue, 255};
 constexpr HsvBounds kHsvGreen{45, 85, kHsvMinSaturation, 255, kHsvMinValue, 255};
 constexpr HsvBounds kHsvRed{172, 8, kHsvMinSaturation, 255, kHsvMinValue, 255};  // wraps through 0
+// yellow [230,200,20] under the same lights: H 21..33 (S >= 150); brown [120,80,45] reaches H 18,
+// tan [185,155,115] H 15 and brick [150,65,50] H 9 at S >= 150, so the box starts at 20 (orange
+// [235,130,30], H 12..30, cannot be told from yellow by hue: never paint both)
+constexpr HsvBounds kHsvYellow{20, 38, kHsvMinSaturation, 255, kHsvMinValue, 255};
 
 }  // namespace
 
@@ -73,6 +77,9 @@ std::optional<HsvBounds> hsv_preset(std::string_view name) {
   if (name == "red") {
     return kHsvRed;
   }
+  if (name == "yellow") {
+    return kHsvYellow;
+  }
   return std::nullopt;
 }
 
@@ -85,7 +92,7 @@ ColourClass preset_colour_class(std::string_view name, ColourMethod method) {
   if ((method == ColourMethod::kThesisRgb && !rgb) || (method == ColourMethod::kHsv && !hsv)) {
     throw std::invalid_argument("no " + std::string(to_string(method)) + " preset for colour '" +
                                 std::string(name) + "' (presets: thesis_rgb blue, green; hsv blue, "
-                                "green, red)");
+                                "green, red, yellow)");
   }
   if (rgb) {
     out.rgb = *rgb;

@@ -49,6 +49,14 @@ const PolicyConfig& validated(const PolicyConfig& config) {
 
 std::vector<ColourClass> hsv_colour_classes(const std::vector<ColourClass>& classes) {
   std::vector<ColourClass> out = classes;
+  // the default (the thesis's blue and green) also looks for yellow, the third intruder colour of
+  // the worlds; red is left out: the friendly robots are red
+  const std::vector<ColourClass> thesis = thesis_colour_classes();
+  const bool is_default = classes.size() == thesis.size() &&
+                          std::equal(classes.begin(), classes.end(), thesis.begin(), [](const auto& a, const auto& b) {
+                            return a.name == b.name && a.method == b.method;
+                          });
+  if (is_default) out.push_back(preset_colour_class("yellow", ColourMethod::kHsv));
   for (ColourClass& c : out) {
     if (c.method != ColourMethod::kThesisRgb) continue;
     if (const auto hsv = hsv_preset(c.name)) {

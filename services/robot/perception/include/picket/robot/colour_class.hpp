@@ -70,8 +70,9 @@ struct ColourClass {
 // green `g > 161 && r < 116 && b < 116`; nullopt for any other name.
 std::optional<RgbBounds> thesis_rgb_preset(std::string_view name);
 
-// Calibrated HSV boxes for the painted colours blue [20,40,230], green [20,210,40] and red
-// [220,30,30] (see colour_class.cpp for the calibration); nullopt for any other name.
+// Calibrated HSV boxes for the painted colours blue [20,40,230], green [20,210,40], red
+// [220,30,30] and yellow [230,200,20] (see colour_class.cpp for the calibration); nullopt for any
+// other name.
 std::optional<HsvBounds> hsv_preset(std::string_view name);
 
 // A class from the presets: thesis RGB bounds and HSV box both filled where a preset exists;

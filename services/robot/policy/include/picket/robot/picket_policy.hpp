@@ -25,7 +25,8 @@ enum class Avoidance {
 };
 
 // Colour classes for HSV: a thesis_rgb class with an HSV preset of its name becomes that preset
-// (picket always judges by hue); HSV classes and classes without a preset stay as given.
+// (picket always judges by hue); HSV classes and classes without a preset stay as given. The
+// default classes (the thesis's blue and green) get yellow as well.
 std::vector<ColourClass> hsv_colour_classes(const std::vector<ColourClass>& classes);
 
 class PicketPolicy : public Policy {
