@@ -1,11 +1,12 @@
 # three_intruders.yaml: the thesis world with a third intruder, one of its future-work items.
 # The passage, obstacles, robots and spawn points are those of thesis.yaml (copied: YAML has no
-# include), except that the brick-red obstacles are painted brown so nothing but the intruder is
-# red. Blue and green stand and move as in the thesis; red [220, 30, 30] stands 7.8 m from the exit,
-# nearly straight ahead, and from 45 s drives a rectangular waypoint loop east of it.
+# include), except that the brick-red obstacles are painted brown (no obstacle is red: the robots
+# are). Light and greys as in thesis.yaml. Blue and green stand and move as in the thesis; yellow
+# [230, 200, 20] (a colour no friendly robot wears: they are red [190, 30, 30]) stands 7.8 m from
+# the exit, nearly straight ahead, and from 45 s drives a rectangular waypoint loop east of it.
 name: three_intruders
 description: >
-  The thesis world with three intruders: blue and green move straight as in the thesis, red
+  The thesis world with three intruders: blue and green move straight as in the thesis, yellow
   loops through waypoints; 4 robots must decide who follows whom.
 duration_s: 90
 seed: 2020
@@ -15,6 +16,17 @@ arena:
   wall_height_m: 1.0
   wall_thickness_m: 0.2
 
+# Light: a strong ambient and a weak sun, so that every face of an intruder, lit or in shade, passes
+# the thesis's RGB thresholds as it did in Webots (blue b > 130, r, g < 134; green g > 161, r, b < 116):
+# a side face shows albedo * (0.85 + 0.2 * max(0, n.l)), n.l <= cos 50 deg, so blue [20,40,230]
+# renders B 196..225 and green [20,210,40] G 179..205 (never under 161), and no grey or tan surface
+# lands in the blue window (greys 150/160 would: they are painted 170 here).
+lighting:
+  ambient: 0.85
+  directional_intensity: 0.2
+  direction_azimuth_deg: 225
+  direction_elevation_deg: 50
+
 obstacles:
   # north (left-hand) side of the passage, west to east
   - {name: north_crate_a, shape: box, pose: {x: 5.6, y: 10.05}, size: [1.2, 0.8], height_m: 1.0, color: [130, 130, 130]}
@@ -23,16 +35,16 @@ obstacles:
   - {name: north_cabinet_d, shape: box, pose: {x: 9.2, y: 9.0}, size: [1.2, 0.8], height_m: 1.0, color: [185, 155, 115]}
   - {name: north_crate_e, shape: box, pose: {x: 10.4, y: 9.05}, size: [1.2, 0.8], height_m: 1.0, color: [190, 190, 185]}
   - {name: north_cabinet_f, shape: box, pose: {x: 11.6, y: 9.0}, size: [1.2, 0.8], height_m: 1.0, color: [70, 70, 70]}
-  - {name: north_crate_g, shape: box, pose: {x: 12.8, y: 9.4}, size: [1.2, 0.8], height_m: 1.0, color: [150, 150, 150]}
+  - {name: north_crate_g, shape: box, pose: {x: 12.8, y: 9.4}, size: [1.2, 0.8], height_m: 1.0, color: [170, 170, 170]}
   - {name: north_cabinet_h, shape: box, pose: {x: 14.2, y: 11.15}, size: [1.6, 0.8], height_m: 1.0, color: [235, 235, 230]}
-  - {name: entrance_wall_north, shape: box, pose: {x: 2.6, y: 9.55}, size: [4.8, 0.3], height_m: 1.0, color: [160, 160, 160]}
-  - {name: entrance_wall_south, shape: box, pose: {x: 2.6, y: 6.85}, size: [4.8, 0.3], height_m: 1.0, color: [160, 160, 160]}
-  - {name: entrance_drum, shape: cylinder, pose: {x: 1.2, y: 13.0}, radius_m: 0.4, height_m: 0.9, color: [150, 150, 150]}
+  - {name: entrance_wall_north, shape: box, pose: {x: 2.6, y: 9.55}, size: [4.8, 0.3], height_m: 1.0, color: [170, 170, 170]}
+  - {name: entrance_wall_south, shape: box, pose: {x: 2.6, y: 6.85}, size: [4.8, 0.3], height_m: 1.0, color: [170, 170, 170]}
+  - {name: entrance_drum, shape: cylinder, pose: {x: 1.2, y: 13.0}, radius_m: 0.4, height_m: 0.9, color: [170, 170, 170]}
   # south (right-hand) side of the passage, west to east
   - {name: south_cabinet_a, shape: box, pose: {x: 5.6, y: 6.85}, size: [1.2, 0.8], height_m: 1.0, color: [185, 155, 115]}
   - {name: south_crate_b, shape: box, pose: {x: 6.8, y: 6.85}, size: [1.2, 0.8], height_m: 1.0, color: [190, 190, 185]}
   - {name: south_cabinet_c, shape: box, pose: {x: 8.0, y: 6.9}, size: [1.2, 0.8], height_m: 1.0, color: [70, 70, 70]}
-  - {name: south_crate_d, shape: box, pose: {x: 9.2, y: 7.0}, size: [1.2, 0.8], height_m: 1.0, color: [150, 150, 150]}
+  - {name: south_crate_d, shape: box, pose: {x: 9.2, y: 7.0}, size: [1.2, 0.8], height_m: 1.0, color: [170, 170, 170]}
   - {name: south_cabinet_e, shape: box, pose: {x: 10.4, y: 6.65}, size: [1.2, 0.8], height_m: 1.0, color: [235, 235, 230]}
   - {name: south_crate_f, shape: box, pose: {x: 11.6, y: 6.2}, size: [1.2, 0.8], height_m: 1.0, color: [100, 100, 100]}
   - {name: south_cabinet_g, shape: box, pose: {x: 12.8, y: 6.2}, size: [1.2, 0.8], height_m: 1.0, color: [130, 130, 130]}
@@ -59,7 +71,7 @@ spawn_points:
   - {x: 4.2, y: 5.5, yaw_deg: 0}
   - {x: 3, y: 12.0, yaw_deg: 0}
 
-# blue: 5.6 m from the exit at 12 deg left; green: 7.2 m at 14 deg right; red: 7.8 m at 4 deg left
+# blue: 5.6 m from the exit at 12 deg left; green: 7.2 m at 14 deg right; yellow: 7.8 m at 4 deg left
 intruders:
   - name: blue
     color: [20, 40, 230]
@@ -69,8 +81,8 @@ intruders:
     color: [20, 210, 40]
     start: {x: 22, y: 6.3, yaw_deg: -20}
     motion: {kind: straight, heading_deg: -20, speed_m_s: 0.11, start_time_s: 45}
-  - name: red
-    color: [220, 30, 30]
+  - name: yellow
+    color: [230, 200, 20]
     start: {x: 22.8, y: 8.6, yaw_deg: 0}
     motion:
       kind: waypoints

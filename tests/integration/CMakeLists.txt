@@ -10,3 +10,4 @@ target_include_directories(test_wire_processes PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 add_dependencies(test_wire_processes picket-wire-probe)
 
 picket_add_parts(sim robot fleet)
+add_subdirectory(evaluate)

@@ -262,13 +262,13 @@ TEST_CASE("three_intruders.yaml is the thesis world with a third, waypoint intru
   REQUIRE(three.intruders.size() == 3);
   check_thesis_intruder(three, "blue", 20, 40, 230);
   check_thesis_intruder(three, "green", 20, 210, 40);
-  check_thesis_intruder(three, "red", 220, 30, 30);
+  check_thesis_intruder(three, "yellow", 230, 200, 20);
   check_straight_thesis_motion(intruder_named(three, "blue"));
   check_straight_thesis_motion(intruder_named(three, "green"));
-  const Intruder& red = intruder_named(three, "red");
-  CHECK(red.motion.kind == MotionKind::kWaypoints);
-  CHECK(red.motion.waypoints.size() >= 3);
-  // only the intruder is red: no obstacle has red dominating either
+  const Intruder& yellow = intruder_named(three, "yellow");
+  CHECK(yellow.motion.kind == MotionKind::kWaypoints);
+  CHECK(yellow.motion.waypoints.size() >= 3);
+  // red is the robots' paint: no obstacle has red dominating either
   for (const Obstacle& o : three.obstacles) {
     INFO(o.name);
     CHECK_FALSE((o.color.r > o.color.g + 60 && o.color.r > o.color.b + 60));
