@@ -1,9 +1,22 @@
-# network fault injection between the project's own namespaces (scripts/fault_netns); needs root: where
-# namespaces cannot be made the script exits 77 and ctest reports the test as skipped, not passed
-if(NOT TARGET picket-sim OR NOT TARGET picket-robot)
+# faults: the invariants' and checks' pure logic (unit), and real fleets in network namespaces (label
+# fault; needs root: where the kernel refuses a namespace a test exits 77 and ctest reports it skipped,
+# naming what was refused). Every fault test removes its namespaces and processes whatever happens.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(t test_invariants test_checks)
+  add_test(NAME fault_${t} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py)
+  set_tests_properties(fault_${t} PROPERTIES LABELS unit TIMEOUT 60)
+endforeach()
+
+if(NOT TARGET picket-sim OR NOT TARGET picket-robot OR NOT TARGET picket-monitor OR NOT TARGET picket-probe)
   return()
 endif()
 add_test(NAME fault_netns_loss_partition_heal
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fault_netns ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(fault_netns_loss_partition_heal PROPERTIES
   LABELS fault RUN_SERIAL TRUE TIMEOUT 120 SKIP_RETURN_CODE 77)
+# picket fault on a fleet in namespaces: every fault of the list, its invariant, heal; then a nemesis run
+foreach(t test_fault_cli test_nemesis)
+  add_test(NAME fault_${t} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py)
+  set_tests_properties(fault_${t} PROPERTIES LABELS fault RUN_SERIAL TRUE TIMEOUT 600 SKIP_RETURN_CODE 77
+    ENVIRONMENT "PICKET_BUILD_DIR=${PROJECT_BINARY_DIR};CYCLONEDDS_URI=file://${PICKET_DDS_CONFIG}")
+endforeach()

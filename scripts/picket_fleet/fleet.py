@@ -1,0 +1,110 @@
+"""starting the processes of a fleet (each in its namespace with --netns) and restarting them"""
+
+import os
+import signal
+import time
+
+from . import netns
+from .health import log_size, sim_time_now, wait_healthy
+from .runs import (BIN, LIVE, UserError, binary, live_records, log_event, newest, save_procs, start_process,
+                   state_of, stop)
+
+HEALTH_TIMEOUT_S = float(os.environ.get("PICKET_HEALTH_TIMEOUT", "45"))
+
+
+def host_of(procs, host):
+    """(namespace, dds config) of a host when the fleet runs in namespaces, else (None, None)"""
+    net = procs["meta"].get("net")
+    if not net:
+        return None, None
+    h = net["hosts"].get(host)
+    if h is None:
+        raise UserError(f"no network namespace for {host}")
+    return h["ns"], h["dds_config"]
+
+
+def robot_argv(meta, robot_id, pose=None):
+    argv = [binary("picket-robot"), "--id", str(robot_id), "--policy", meta["policy"]]
+    if meta.get("config"):
+        argv += ["--config", meta["config"]]
+    if pose:
+        argv += ["--pose", pose]
+    return argv
+
+
+def start_robot(run, procs, robot_id, argv=None, pose=None):
+    net = procs["meta"].get("net")
+    if net and f"r{robot_id}" not in net["hosts"]:
+        netns.add_host(run, net, f"r{robot_id}")
+        save_procs(run, procs)
+    ns, cfg = host_of(procs, f"r{robot_id}")
+    return start_process(run, procs, f"robot-{robot_id}", argv or robot_argv(procs["meta"], robot_id, pose),
+                         "robot", robot_id, ns, cfg)
+
+
+def start_sim(run, procs):
+    ns, cfg = host_of(procs, "sim")
+    return start_process(run, procs, "sim", procs["meta"]["sim_argv"], "sim", None, ns, cfg)
+
+
+def start_recorder(run, procs):
+    """the fleet's truth record (truth.jsonl), beside the sim so no fault cuts it off"""
+    ns, cfg = host_of(procs, "sim")
+    return start_process(run, procs, "recorder", [binary("picket-probe"), "truth", "--seconds", "0", "--out",
+                                                   os.path.join(run, "truth.jsonl")], "recorder", None, ns, cfg)
+
+
+def start_monitor(run, procs):
+    meta = procs["meta"]
+    ns, cfg = host_of(procs, "monitor")
+    argv = [binary("picket-monitor"), "--scenario", meta["scenario"], "--out", run]
+    if not meta.get("no_video"):
+        argv.append("--video")
+    return start_process(run, procs, "monitor", argv, "monitor", None, ns, cfg)
+
+
+def live_robot_ids(procs):
+    return sorted(r["id"] for r in live_records(procs) if r["kind"] == "robot" and state_of(r) == "running")
+
+
+def restart_sim(run, procs, reason):
+    """stops the sim and starts it again: the world restarts from the scenario (robots respawn at their
+    start poses, sim time from 0); the monitor sees a new segment; returns a health failure or None"""
+    old = newest(procs, "sim")
+    if old is not None and state_of(old) in LIVE:
+        stop([old], grace_s=3.0)
+    segment = sum(1 for p in procs["processes"] if p["kind"] == "sim")
+    log_event(run, {"t": sim_time_now(run), "fault": "sim_restart", "action": "inject", "segment": segment,
+                    "reason": reason})
+    # the new sim waits for the truth readers still there (a monitor that already gave up is not)
+    readers = sum(1 for r in live_records(procs) if r["kind"] in ("monitor", "recorder"))
+    readers += int(os.environ.get("PICKET_TRUTH_LISTENERS", "0") or 0)
+    argv = list(procs["meta"]["sim_argv"])
+    i = argv.index("--wait-truth-readers")
+    argv[i + 1] = str(readers)
+    ns, cfg = host_of(procs, "sim")
+    rec = start_process(run, procs, "sim", argv, "sim", None, ns, cfg)
+    ids = live_robot_ids(procs)
+    watched = [rec] + [r for r in live_records(procs) if r["kind"] == "robot"]
+    why = wait_healthy(run, rec, watched, ids, HEALTH_TIMEOUT_S)
+    return rec, ids, why
+
+
+def restart_robot(run, procs, robot_id):
+    """kills (if needed) and starts robot `robot_id` again with the same id, argv and namespace"""
+    rec = newest(procs, "robot", robot_id)
+    if rec is None:
+        raise UserError(f"no robot with id {robot_id} in this fleet")
+    if state_of(rec) in LIVE:
+        os.kill(rec["pid"], signal.SIGKILL)
+        deadline = time.time() + 3
+        while state_of(rec) in LIVE and time.time() < deadline:
+            time.sleep(0.02)
+    sim = newest(procs, "sim")
+    sim_off = log_size(sim["log"])
+    new = start_robot(run, procs, robot_id, argv=rec["argv"])
+    why = wait_healthy(run, sim, [sim, new], [robot_id], HEALTH_TIMEOUT_S, sim_log_offset=sim_off)
+    return new, why
+
+
+__all__ = ["BIN", "restart_sim", "restart_robot", "start_robot", "start_sim", "start_monitor", "start_recorder"]

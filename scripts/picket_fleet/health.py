@@ -1,0 +1,149 @@
+"""waiting until what a command started is running: the sim stepping and each robot answering frames,
+read from the fleet's truth record (truth.jsonl, written by its picket-probe recorder)"""
+
+import json
+import os
+import re
+import time
+
+from .runs import failure_reason, state_of, LIVE
+
+
+class TruthTail:
+    """reads the frames appended to truth.jsonl since it was opened (or since the start)"""
+
+    def __init__(self, run, from_start=False):
+        self.path = os.path.join(run, "truth.jsonl")
+        self.offset = 0 if from_start else (os.path.getsize(self.path) if os.path.exists(self.path) else 0)
+        self.buf = ""
+
+    def frames(self):
+        """the new frame lines (claims skipped), oldest first"""
+        try:
+            with open(self.path) as f:
+                f.seek(self.offset)
+                data = f.read()
+                self.offset = f.tell()
+        except OSError:
+            return []
+        self.buf += data
+        lines = self.buf.split("\n")
+        self.buf = lines.pop()
+        out = []
+        for ln in lines:
+            try:
+                rec = json.loads(ln)
+            except ValueError:
+                continue
+            if "robots" in rec:
+                out.append(rec)
+        return out
+
+
+def last_frame(run):
+    """the newest frame of the truth record, or None"""
+    path = os.path.join(run, "truth.jsonl")
+    try:
+        with open(path, "rb") as f:
+            f.seek(0, 2)
+            size = f.tell()
+            f.seek(max(0, size - 262144))
+            lines = f.read().decode(errors="replace").split("\n")
+    except OSError:
+        return None
+    for ln in reversed(lines):
+        if '"robots"' in ln:
+            try:
+                return json.loads(ln)
+            except ValueError:
+                continue
+    return None
+
+
+def sim_time_now(run):
+    f = last_frame(run)
+    return f["t"] if f else None
+
+
+_SPAWN_FAILED = re.compile(r"event (spawn_failed|duplicate_refused) robot (\d+) (.*)")
+
+
+def sim_log_refusals(sim_log, offset):
+    """robot id -> the sim's reason for refusing it, from the sim log past `offset`"""
+    out = {}
+    try:
+        with open(sim_log, errors="replace") as f:
+            f.seek(offset)
+            for ln in f:
+                m = _SPAWN_FAILED.search(ln)
+                if m:
+                    out[int(m.group(2))] = f"{m.group(1).replace('_', ' ')}: {m.group(3).strip()}"
+    except OSError:
+        pass
+    return out
+
+
+def log_size(path):
+    try:
+        return os.path.getsize(path)
+    except OSError:
+        return 0
+
+
+def wait_healthy(run, sim_rec, watched, robot_ids, timeout_s, sim_log_offset=0):
+    """Waits until the sim steps (two frames, later sim time) and every robot in robot_ids is online and
+    answers frames (its count grows between two frames read during the wait); `watched` are the records
+    that must stay alive. Returns None when healthy, else the reason (from the failing process's log)."""
+    tail = TruthTail(run)
+    deadline = time.time() + timeout_s
+    first_t = None
+    stepping = False
+    answering = set()
+    latest = {}
+    prev = {}
+    while time.time() < deadline:
+        for rec in watched:
+            if state_of(rec) not in LIVE:
+                what = "the simulator" if rec["kind"] == "sim" else rec["name"]
+                return f"{what} exited: {failure_reason(rec['log'])}"
+        if sim_rec is not None and state_of(sim_rec) == "stopped":
+            return "the simulator is paused (SIGSTOP); 'picket fault sim resume' first"
+        for rid, why in sim_log_refusals(sim_rec["log"], sim_log_offset).items() if sim_rec else ():
+            if rid in robot_ids:
+                return f"the simulator refused robot {rid}: {why}"
+        for fr in tail.frames():
+            if first_t is None or fr["t"] < first_t:  # a restarted sim's clock starts again
+                first_t = fr["t"]
+            elif fr["t"] > first_t:
+                stepping = True
+            for k, row in fr["robots"].items():
+                rid = int(k)
+                latest[rid] = row
+                # online and answering: its count grew from one frame to the next within this wait
+                if rid in robot_ids and row[4] and rid in prev and row[5] > prev[rid]:
+                    answering.add(rid)
+                prev[rid] = row[5]
+        if stepping and answering >= set(robot_ids):
+            return None
+        time.sleep(0.1)
+    if not stepping:
+        return (f"the simulator published no advancing frames within {timeout_s:.0f} s "
+                f"(its log: {failure_reason(sim_rec['log'])})" if sim_rec else "no frames")
+    missing = sorted(set(robot_ids) - answering)
+    parts = []
+    for rid in missing:
+        row = latest.get(rid)
+        state = "never seen by the sim" if row is None else ("offline" if not row[4] else f"answered {row[5]}")
+        rec = next((r for r in watched if r.get("id") == rid), None)
+        log = f"; its log: {failure_reason(rec['log'])}" if rec else ""
+        parts.append(f"robot {rid} ({state}{log})")
+    return f"not answering frames within {timeout_s:.0f} s: " + ", ".join(parts)
+
+
+def read_status(run):
+    """the monitor's status.json, or {}"""
+    try:
+        with open(os.path.join(run, "status.json")) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return {}

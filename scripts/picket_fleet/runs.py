@@ -1,0 +1,184 @@
+"""run folders, process records, starting and signalling processes, reading their logs"""
+
+import json
+import os
+import re
+import signal
+import subprocess
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BUILD = os.environ.get("PICKET_BUILD_DIR", os.path.join(ROOT, "build"))
+BIN = os.path.join(BUILD, "bin")
+RUNS = os.environ.get("PICKET_RUNS_DIR", os.path.join(ROOT, "runs"))
+DDS_CONFIG = os.path.join(ROOT, "idl", "cyclonedds-loopback.xml")
+BINARIES = ("picket-sim", "picket-robot", "picket-monitor", "picket-probe")
+LIVE = ("running", "stopped")
+
+
+class UserError(Exception):
+    """a mistake the user can fix, or a fleet that cannot start: one line, no traceback"""
+
+    def __init__(self, message, status=2):
+        super().__init__(message)
+        self.status = status
+
+
+def binary(name):
+    return os.path.join(BIN, name)
+
+
+def current_run(required=True):
+    """the run folder of the fleet last started (runs/current), or the one PICKET_RUN names"""
+    run = os.environ.get("PICKET_RUN")
+    if run:
+        run = os.path.abspath(run)
+    else:
+        link = os.path.join(RUNS, "current")
+        run = os.path.realpath(link) if os.path.islink(link) else None
+    if required and (run is None or not os.path.isdir(run)):
+        raise UserError("no fleet is running here (no runs/current); start one with: picket up", 1)
+    return run
+
+
+def load_procs(run):
+    path = os.path.join(run, "procs.json")
+    if not os.path.exists(path):
+        return {"meta": {}, "processes": []}
+    with open(path) as f:
+        return json.load(f)
+
+
+def save_procs(run, procs):
+    tmp = os.path.join(run, "procs.json.tmp")
+    with open(tmp, "w") as f:
+        json.dump(procs, f, indent=2)
+    os.replace(tmp, os.path.join(run, "procs.json"))
+
+
+def proc_state(pid, binary_name):
+    """running | stopped | zombie | dead; a pid reused by another program counts as dead"""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            stat = f.read()
+        with open(f"/proc/{pid}/cmdline", "rb") as f:
+            cmdline = f.read().split(b"\0")[0].decode(errors="replace")
+    except OSError:
+        return "dead"
+    state = stat[stat.rindex(")") + 2]
+    if state in "ZX":
+        return "zombie" if state == "Z" else "dead"
+    if os.path.basename(cmdline) != binary_name:
+        return "dead"
+    return "stopped" if state in "Tt" else "running"
+
+
+def state_of(rec):
+    return proc_state(rec["pid"], rec["binary"])
+
+
+def newest(procs, kind, robot_id=None):
+    """the newest record of a kind (and robot id), or None"""
+    recs = [p for p in procs["processes"] if p["kind"] == kind and (robot_id is None or p["id"] == robot_id)]
+    return recs[-1] if recs else None
+
+
+def live_records(procs):
+    """the newest record of each name whose process is still there"""
+    last = {}
+    for p in procs["processes"]:
+        last[p["name"]] = p
+    return [p for p in last.values() if state_of(p) in LIVE]
+
+
+def fleet_env(meta, config_path=None):
+    env = dict(os.environ)
+    env["CYCLONEDDS_URI"] = "file://" + (config_path or DDS_CONFIG)
+    env["PICKET_DDS_TAG"] = meta["dds_tag"]
+    return env
+
+
+def start_process(run, procs, name, argv, kind, robot_id=None, netns=None, dds_config=None):
+    """starts one process of the fleet in its own session (and namespace), logging to logs/NAME.log"""
+    log_dir = os.path.join(run, "logs")
+    os.makedirs(log_dir, exist_ok=True)
+    log_path = os.path.join(log_dir, name + ".log")
+    log = open(log_path, "ab")
+    full = (["ip", "netns", "exec", netns] if netns else []) + argv
+    p = subprocess.Popen(full, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                         env=fleet_env(procs["meta"], dds_config), start_new_session=True, cwd=run)
+    log.close()
+    bin_name = os.path.basename(argv[0])
+    if netns:
+        # `ip netns exec` execs the program in place: wait until the pid is the program itself
+        deadline = time.time() + 5.0
+        while time.time() < deadline and proc_state(p.pid, bin_name) == "dead" and p.poll() is None:
+            time.sleep(0.01)
+    rec = {"name": name, "kind": kind, "id": robot_id, "pid": p.pid, "binary": bin_name, "argv": argv,
+           "log": log_path, "netns": netns, "dds_config": dds_config, "started": time.time()}
+    procs["processes"].append(rec)
+    save_procs(run, procs)
+    return rec
+
+
+def send(rec, sig):
+    """sends a signal to a live process; False if it was gone"""
+    try:
+        os.kill(rec["pid"], sig)
+        return True
+    except ProcessLookupError:
+        return False
+
+
+def wait_gone(recs, timeout_s):
+    deadline = time.time() + timeout_s
+    while time.time() < deadline and any(state_of(r) in LIVE for r in recs):
+        time.sleep(0.05)
+    return [r for r in recs if state_of(r) in LIVE]
+
+
+def stop(recs, grace_s=3.0):
+    """TERM (after CONT, a stopped process cannot act on TERM), then KILL after the grace time"""
+    recs = [r for r in recs if state_of(r) in LIVE]
+    for r in recs:
+        send(r, signal.SIGCONT)
+        send(r, signal.SIGTERM)
+    for r in wait_gone(recs, grace_s):
+        send(r, signal.SIGKILL)
+    return wait_gone(recs, 2.0)
+
+
+_PREFIX = re.compile(r"^\[[^\]]*\] \[[^\]]*\] \[(\w+)\] ")
+
+
+def failure_reason(log_path, max_len=300):
+    """the line of a log that says why the process failed: the last error line, else the last line"""
+    try:
+        with open(log_path, errors="replace") as f:
+            lines = [ln.rstrip("\n") for ln in f if ln.strip()]
+    except OSError:
+        return "(no log)"
+    if not lines:
+        return "(its log is empty)"
+    pick = None
+    for ln in reversed(lines):
+        m = _PREFIX.match(ln)
+        if (m and m.group(1) in ("error", "critical")) or (not m and re.search(r"error|exception|abort", ln, re.I)):
+            pick = ln
+            break
+    pick = pick or lines[-1]
+    pick = _PREFIX.sub("", pick)
+    return pick[:max_len]
+
+
+def log_event(run, record):
+    """appends one line to faults.jsonl (faults and fleet events with their wall and sim time)"""
+    record = dict(record)
+    record.setdefault("wall", round(time.time(), 3))
+    # where the truth record stood: the frames after this byte offset came after the event
+    try:
+        record.setdefault("truth_offset", os.path.getsize(os.path.join(run, "truth.jsonl")))
+    except OSError:
+        record.setdefault("truth_offset", 0)
+    with open(os.path.join(run, "faults.jsonl"), "a") as f:
+        f.write(json.dumps(record) + "\n")
