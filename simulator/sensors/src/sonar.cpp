@@ -70,6 +70,23 @@ Sonar::Sonar(const scenario::SonarSettings& settings)
 }
 
 SonarScan Sonar::scan(const World& world, std::uint32_t robot_id) {
+  RandomStream& noise = noise_.try_emplace(robot_id, noise_stream(robot_id)).first->second;
+  return scan(world, robot_id, noise);
+}
+
+RandomStream Sonar::noise_stream(std::uint32_t robot_id) const {
+  return RandomStream(derive_seed(settings_.seed, robot_id));
+}
+
+void Sonar::refresh_geoms(const World& world) {
+  OdeLibrary::prepare_thread();
+  for (const World::SensedGeom& sensed : world.sensed_geoms()) {
+    dReal aabb[6];
+    dGeomGetAABB(sensed.geom, aabb);
+  }
+}
+
+SonarScan Sonar::scan(const World& world, std::uint32_t robot_id, RandomStream& noise) {
   SonarScan scan;
   scan.fill(kInfinity);
   const std::optional<std::size_t> self = world.robot_body_index(robot_id);
@@ -122,8 +139,7 @@ SonarScan Sonar::scan(const World& world, std::uint32_t robot_id) {
       if (echoes && nearest <= range) reading = std::min(reading, nearest);
     }
     if (std::isfinite(reading) && settings_.noise) {
-      RandomStream& stream = noise_.try_emplace(robot_id, derive_seed(settings_.seed, robot_id)).first->second;
-      reading = std::min(range, reading + stream.normal() * settings_.noise_stddev_fraction * reading);
+      reading = std::min(range, reading + noise.normal() * settings_.noise_stddev_fraction * reading);
     }
     if (std::isfinite(reading)) reading = std::max(reading, settings_.min_range_m);
     scan[sonar] = reading;

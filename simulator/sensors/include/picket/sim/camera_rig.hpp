@@ -52,6 +52,8 @@ class CameraRig {
   // next render of that robot. Calls for different robots that exist may run on different threads.
   const CameraView& render(std::uint32_t robot_id);
 
+  // True if robot `robot_id` had a body at the last update_scene() (render() then draws its view).
+  bool has_camera(std::uint32_t robot_id) const { return cameras_.count(robot_id) != 0; }
   // The scene of the last update_scene().
   const render::Scene& scene() const { return scene_; }
   // The camera model every robot uses.

@@ -56,6 +56,15 @@ class Sonar {
   // Reads robot `robot_id`'s eight sonars now: the nearest echoing ray of each cone, clamped up to
   // min_range_m, noisy if enabled (seeded per robot); all +inf if there is no such robot.
   SonarScan scan(const World& world, std::uint32_t robot_id);
+  // The same reading with the robot's noise drawn from `noise` (a stream held by the caller, made by
+  // noise_stream()): one Sonar per thread can then read any robot and give the bits a single one gives.
+  // Call refresh_geoms() once after the world last moved, before scans run on several threads.
+  SonarScan scan(const World& world, std::uint32_t robot_id, RandomStream& noise);
+  // Robot `robot_id`'s fresh noise stream (the one scan(world, id) starts from).
+  RandomStream noise_stream(std::uint32_t robot_id) const;
+  // Brings every sensed geom's pose and bounding box up to date: ODE computes them lazily on first
+  // read after a step, a write that must not happen on several threads at once.
+  static void refresh_geoms(const World& world);
 
   // The settings in use.
   const scenario::SonarSettings& settings() const { return settings_; }
