@@ -1,0 +1,14 @@
+# DDS Security: certificates from scripts/picket_secure.py, a real picket-sim and picket-robot processes
+# with their secure configs, and attacker participants (picket-secure-probe) with none, a foreign
+# authority's, or another robot's identity
+if(NOT TARGET picket-sim OR NOT TARGET picket-robot)
+  return()
+endif()
+add_executable(picket-secure-probe secure_probe.cpp)
+target_link_libraries(picket-secure-probe PRIVATE picket_wire CLI11::CLI11)
+picket_add_flags(picket-secure-probe)
+
+picket_add_test(NAME test_secure_fleet SOURCES test_secure_fleet.cpp
+  LIBS picket_test_support LABELS security SERIAL)
+target_compile_definitions(test_secure_fleet PRIVATE PICKET_SECURE_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/picket_secure.py")
+add_dependencies(test_secure_fleet picket-sim picket-robot picket-secure-probe)
