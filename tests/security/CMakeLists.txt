@@ -1,6 +1,11 @@
 # DDS Security: certificates from scripts/picket_secure.py, a real picket-sim and picket-robot processes
 # with their secure configs, and attacker participants (picket-secure-probe) with none, a foreign
 # authority's, or another robot's identity
+
+# the generator's pure parts (rights table, documents, configs, refusals), without openssl
+add_test(NAME picket_secure_script COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_picket_secure.py)
+set_tests_properties(picket_secure_script PROPERTIES LABELS "security;unit")
+
 if(NOT TARGET picket-sim OR NOT TARGET picket-robot)
   return()
 endif()
