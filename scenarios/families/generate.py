@@ -577,6 +577,42 @@ def family_moving(seed):
     return w
 
 
+def plot_families(path):
+    """one picture per family (its first seed): walls, obstacles and paths, robots red, intruders in their paint"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Circle, Polygon, Rectangle
+    fig, axes = plt.subplots(2, 4, figsize=(20, 9))
+    for ax, (family, make) in zip(axes.flat, FAMILIES.items()):
+        w = make(SEEDS[0])
+        ax.add_patch(Rectangle((0, 0), w.size[0], w.size[1], fill=False))
+        for o in w.obstacles:
+            x, y, c = o["pose"]["x"], o["pose"]["y"], [v / 255 for v in o["color"]]
+            if o.get("shape") == "cylinder":
+                ax.add_patch(Circle((x, y), o["radius_m"], facecolor=c, edgecolor="k", linewidth=0.5))
+            else:
+                sx, sy = o["size"]
+                yaw = math.radians(o["pose"].get("yaw_deg", 0))
+                corners = [(x + math.cos(yaw) * dx - math.sin(yaw) * dy, y + math.sin(yaw) * dx + math.cos(yaw) * dy)
+                           for dx, dy in ((-sx / 2, -sy / 2), (sx / 2, -sy / 2), (sx / 2, sy / 2), (-sx / 2, sy / 2))]
+                ax.add_patch(Polygon(corners, facecolor=c, edgecolor="k", linewidth=0.5))
+        for pts, _ in w.scripted_paths():
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], ":", color="k", linewidth=1)
+        for r in w.robots:
+            ax.add_patch(Circle((r["start"]["x"], r["start"]["y"]), ROBOT_RADIUS, color=(0.75, 0.12, 0.12)))
+        for i in w.intruders:
+            ax.add_patch(Rectangle((i["start"]["x"] - 0.22, i["start"]["y"] - 0.19), 0.45, 0.38,
+                                   color=[v / 255 for v in i["color"]]))
+        ax.set_xlim(0, w.size[0])
+        ax.set_ylim(0, w.size[1])
+        ax.set_aspect("equal")
+        ax.set_title(f"{family} (seed {SEEDS[0]} of {len(SEEDS)})")
+    axes.flat[-1].axis("off")
+    fig.tight_layout()
+    fig.savefig(path, dpi=60)
+
+
 FAMILIES = {"thesis": family_thesis, "bends": family_bends, "open": family_open, "dim": family_dim,
             "coloured": family_coloured, "crowd": family_crowd, "moving": family_moving}
 
@@ -584,7 +620,10 @@ FAMILIES = {"thesis": family_thesis, "bends": family_bends, "open": family_open,
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--check", action="store_true", help="only say whether the files are up to date (exit 1 if not)")
+    ap.add_argument("--plot", metavar="PNG", help="also draw the first seed of every family into PNG (matplotlib)")
     args = ap.parse_args(argv)
+    if args.plot:
+        plot_families(args.plot)
     stale = []
     for family, make in FAMILIES.items():
         folder = os.path.join(HERE, family)
