@@ -48,7 +48,9 @@ def main(source, build, family="thesis"):
         for key, rec in records.items():
             m = json.load(open(os.path.join(runs, key, "metrics.json")))
             check(rec["collisions"] == m["collisions"]["total"], f"{key}: collisions {rec['collisions']} from metrics.json")
-            followed = m["coverage"]["followed"]
+            cov = m["coverage"]
+            # issue 10's monitor writes coverage.means.followed; the older one coverage.followed.mean
+            followed = cov["means"]["followed"] if "means" in cov else cov["followed"]
             followed = followed["mean"] if isinstance(followed, dict) else followed
             check(math.isclose(rec["followed"], followed), f"{key}: followed {rec['followed']:.3f} from metrics.json")
             check(rec["frames"] == m["frames"] and rec["frames"] > 0, f"{key}: {rec['frames']} frames from metrics.json")
