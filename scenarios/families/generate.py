@@ -179,6 +179,21 @@ class World:
                 paths.append((pts, r))
         return paths
 
+    def path_clear(self, intruder, margin=0.1):
+        """True if the intruder's scripted path keeps `margin` from every static obstacle's bounding box"""
+        saved = self.intruders
+        self.intruders = [intruder]
+        (pts, radius), = self.scripted_paths()
+        self.intruders = saved
+        for (ax, ay), (bx, by) in zip(pts, pts[1:] or pts):
+            n = max(1, int(math.hypot(bx - ax, by - ay) / 0.05))
+            for k in range(n + 1):
+                x, y = ax + (bx - ax) * k / n, ay + (by - ay) * k / n
+                if any(not o.get("waypoints") and obstacle_rect(o).distance_to_point(x, y) < radius + margin
+                       for o in self.obstacles):
+                    return False
+        return True
+
     def clear_of_everything(self, x, y, radius, clearance):
         """True if a circle at (x, y) keeps `clearance` to every body, start, spawn point and path"""
         t = 0.2  # wall thickness
@@ -424,11 +439,18 @@ def thesis_world(seed, name, family_note):
     w.robots = [{"id": r["id"], "start": jitter_pose(rng, r["start"], 0.1, 5)} for r in base["robots"]]
     w.spawn_points = [dict(p) for p in base.get("spawn_points", [])]
     for i in base["intruders"]:
-        start = jitter_pose(rng, i["start"], 0.5, 0)
-        m = dict(i["motion"])
-        m["heading_deg"] = round(m["heading_deg"] + rng.uniform(-20, 20), 1)
-        start["yaw_deg"] = m["heading_deg"]
-        w.intruders.append({"name": i["name"], "color": i["color"], "start": start, "motion": m})
+        # jitter again until its straight path keeps clear of every obstacle
+        for _ in range(100):
+            start = jitter_pose(rng, i["start"], 0.5, 0)
+            m = dict(i["motion"])
+            m["heading_deg"] = round(m["heading_deg"] + rng.uniform(-20, 20), 1)
+            start["yaw_deg"] = m["heading_deg"]
+            intruder = {"name": i["name"], "color": i["color"], "start": start, "motion": m}
+            if w.path_clear(intruder):
+                break
+        else:
+            raise SystemExit(f"{name}: no clear straight path for {i['name']}")
+        w.intruders.append(intruder)
     # the open area beyond the exit (x = 15), clear of the exit mouth
     w.add_clutter(rng, 4, (16.5, 1.2, 31.0, 14.8), keep_out=[Rect(14.5, 5.0, 17.5, 11.0)])
     return w
