@@ -57,7 +57,9 @@ def start_recorder(run, procs):
 def start_monitor(run, procs):
     meta = procs["meta"]
     ns, cfg = host_of(procs, "monitor")
-    argv = [binary("picket-monitor"), "--scenario", meta["scenario"], "--out", run]
+    # the fleet decides when the run ends (down, or the sim stopping): a sim paused or restarted by a
+    # fault is not the end of the run
+    argv = [binary("picket-monitor"), "--scenario", meta["scenario"], "--out", run, "--idle-timeout", "3600"]
     if not meta.get("no_video"):
         argv.append("--video")
     return start_process(run, procs, "monitor", argv, "monitor", None, ns, cfg)

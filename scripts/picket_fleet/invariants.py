@@ -3,8 +3,9 @@ verdicts out; no processes, no DDS)
 
 A frame is a truth.jsonl line: {"t", "frame", "robots": {id: [x, y, yaw, speed, online, answered,
 watchdog_stopped, session]}, ...}; a claim line is {"claim": id, "t", "target", "mode"}. Windows are
-byte offsets into truth.jsonl (faults.jsonl records where the record stood at each event), so a sim
-restart (its clock starts at 0 again) never confuses before and after."""
+the faults.jsonl records of the events (their unix time against the sim's own wall clock in each frame,
+with the byte offset where the record stood as a bound), or plain byte offsets; a sim restart (its
+clocks start at 0 again) never confuses before and after."""
 
 import json
 import math
@@ -30,17 +31,60 @@ def parse_record(text):
     return out
 
 
+LOOKBACK_BYTES = 262144  # how far before a logged offset a frame of the event's moment can be (recorder lag)
+
+
 def frames_between(record, start_off, end_off=None):
     return [r for o, r in record if "robots" in r and o >= start_off and (end_off is None or o < end_off)]
+
+
+def _with_epochs(frames):
+    """(frame, epoch) pairs: epoch = the unix time of its sim's wall clock 0, the least rx - wall over its
+    segment (a sim restart starts the wall clock again); None without rx stamps"""
+    segs, cur, last = [], [], None
+    for fr in frames:
+        if last is not None and fr.get("wall", 0.0) < last:
+            segs.append(cur)
+            cur = []
+        cur.append(fr)
+        last = fr.get("wall", 0.0)
+    segs.append(cur)
+    out = []
+    for seg in segs:
+        es = [fr["rx"] - fr["wall"] for fr in seg if "rx" in fr and "wall" in fr]
+        e = min(es) if es else None
+        out += [(fr, e) for fr in seg]
+    return out
+
+
+def window(record, start, end=None):
+    """the frames the sim published between two events (faults.jsonl records, or byte offsets). With
+    events, by the sim's own clock against the events' unix times, so a recorder running behind does
+    not put frames from before the fault into its window; with offsets, by where the record stood."""
+    if isinstance(start, int) and (end is None or isinstance(end, int)):
+        return frames_between(record, start, end)
+    s_off = start["truth_offset"]
+    e_off = None if end is None else end["truth_offset"]
+    cand = [r for o, r in record if "robots" in r and o >= s_off - LOOKBACK_BYTES and
+            (e_off is None or o < e_off + LOOKBACK_BYTES)]
+    pairs = _with_epochs(cand)
+    if any(e is None for _, e in pairs):
+        return frames_between(record, s_off, e_off)
+    return [fr for fr, e in pairs if e + fr["wall"] >= start["wall"] and (end is None or e + fr["wall"] < end["wall"])]
 
 
 def claims_between(record, start_off, end_off=None):
     return [r for o, r in record if "claim" in r and o >= start_off and (end_off is None or o < end_off)]
 
 
-def speed_before(record, start_off, rid, window_s=1.0):
-    """the fastest the robot moved in the second before start_off"""
-    before = [r for o, r in record if "robots" in r and o < start_off]
+def speed_before(record, first, rid, window_s=1.0):
+    """the fastest the robot moved in the second before frame `first`"""
+    before = []
+    for _, r in record:
+        if r is first:
+            break
+        if "robots" in r:
+            before.append(r)
     if not before:
         return 0.0
     t_end = before[-1]["t"]
@@ -54,25 +98,48 @@ def speed_before(record, start_off, rid, window_s=1.0):
     return v
 
 
-def check_no_drive(record, start_off, end_off, rid, watchdog_s):
-    """a robot without brain, link or fresh frames moves at most its speed x the watchdog"""
-    frames = frames_between(record, start_off, end_off)
-    pos = [(fr["t"], fr["robots"][str(rid)]) for fr in frames if str(rid) in fr["robots"]
-           and fr["robots"][str(rid)][0] is not None]
+def touching(frame, rid):
+    """the bodies robot `rid` touches in this frame"""
+    me = f"robot_{rid}"
+    return [b if a == me else a for a, b in frame.get("contacts", []) if me in (a, b)]
+
+
+def wheels_on(row):
+    """the sim applies a non-zero wheel speed (rows recorded with wheel speeds), else None"""
+    if len(row) < 10 or row[8] is None:
+        return None
+    return abs(row[8]) + abs(row[9]) > 0.05
+
+
+def check_no_drive(record, start, end, rid, watchdog_s):
+    """a robot without brain, link or fresh frames drives at most its speed x the watchdog: the path it
+    covers in frames where nothing touches it (a stopped robot pushed by an intruder is not driving)"""
+    frames = window(record, start, end)
+    pos = [fr for fr in frames if str(rid) in fr["robots"] and fr["robots"][str(rid)][0] is not None]
     if len(pos) < 2:
         return {"check": "no drive without brain", "robot": rid, "ok": None, "detail": "no frames in the window"}
-    v = max(speed_before(record, start_off, rid), pos[0][1][3] or 0.0)
+    v = max(speed_before(record, frames[0], rid), pos[0]["robots"][str(rid)][3] or 0.0)
     limit = v * (watchdog_s + WATCHDOG_MARGIN_S) + COAST_M
-    x0, y0 = pos[0][1][0], pos[0][1][1]
-    t0 = pos[0][0]
-    moved = 0.0
-    for t, row in pos:
-        if t < t0:  # the sim restarted inside the window: a new world
+    driven = pushed = wheel_s = 0.0
+    pushers = set()
+    for prev, fr in zip(pos, pos[1:]):
+        if fr["t"] < prev["t"]:  # the sim restarted inside the window: a new world
             break
-        moved = max(moved, math.hypot(row[0] - x0, row[1] - y0))
-    return {"check": "no drive without brain", "robot": rid, "ok": moved <= limit,
-            "detail": f"moved {moved:.3f} m, limit {limit:.3f} m (speed {v:.2f} m/s x ({watchdog_s:g} + "
-                      f"{WATCHDOG_MARGIN_S:g}) s + {COAST_M:g} m)"}
+        a, b = prev["robots"][str(rid)], fr["robots"][str(rid)]
+        step = math.hypot(b[0] - a[0], b[1] - a[1])
+        by = touching(fr, rid)
+        if by:
+            pushed += step
+            pushers.update(by)
+        else:
+            driven += step
+        if wheels_on(b):
+            wheel_s += fr["t"] - prev["t"]
+    detail = (f"drove {driven:.3f} m, limit {limit:.3f} m (speed {v:.2f} m/s x ({watchdog_s:g} + "
+              f"{WATCHDOG_MARGIN_S:g}) s + {COAST_M:g} m); wheels on {wheel_s:.2f} s")
+    if pushers:
+        detail += f"; pushed {pushed:.3f} m in contact with {', '.join(sorted(pushers))}"
+    return {"check": "no drive without brain", "robot": rid, "ok": driven <= limit, "detail": detail}
 
 
 def first_answer_after(frames, rid):
@@ -92,29 +159,34 @@ def first_answer_after(frames, rid):
     return None
 
 
-def check_answers_after(record, heal_off, rid, within_s=ANSWER_WITHIN_S, what="answers after heal"):
-    frames = frames_between(record, heal_off)
+def check_answers_after(record, heal, rid, within_s=ANSWER_WITHIN_S, what="answers after heal"):
+    frames = window(record, heal)
     dt = first_answer_after(frames, rid)
     return {"check": what, "robot": rid, "ok": dt is not None and dt <= within_s,
             "detail": f"answered again {dt:.2f} s after" if dt is not None else "never answered again"}
 
 
 def first_drive_after(frames, rid, min_speed=0.02):
+    """sim seconds from the first frame until the robot drives: the sim applies its wheel commands
+    (turning on the spot counts), or, in records without wheel speeds, it moves"""
     t0 = None
     for fr in frames:
         if t0 is None or fr["t"] < t0:
             t0 = fr["t"]
         row = fr["robots"].get(str(rid))
-        if row and row[4] and row[3] is not None and row[3] >= min_speed:
+        if not row or not row[4]:
+            continue
+        on = wheels_on(row)
+        if on or (on is None and row[3] is not None and row[3] >= min_speed):
             return fr["t"] - t0
     return None
 
 
-def check_drives_after_restart(record, restart_off, rid, within_s=ANSWER_WITHIN_S):
+def check_drives_after_restart(record, restart, rid, within_s=ANSWER_WITHIN_S):
     """after a sim restart, the robot drives again within `within_s` of the new sim's first frame"""
     # faults.jsonl records the restart after the old sim stopped and before the new one started:
     # every frame past that offset is the new world's
-    seg = frames_between(record, restart_off)
+    seg = window(record, restart)
     dt = first_drive_after(seg, rid)
     return {"check": "drives after sim restart", "robot": rid, "ok": dt is not None and dt <= within_s,
             "detail": f"drove {dt:.2f} s after the new sim's first frame" if dt is not None else "never drove"}

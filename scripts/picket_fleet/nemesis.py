@@ -12,7 +12,7 @@ import types
 
 from . import faults, fleet, invariants
 from .health import wait_healthy
-from .runs import LIVE, UserError, current_run, live_records, load_procs, newest, state_of
+from .runs import LIVE, UserError, current_run, live_records, load_procs, log_event, newest, state_of
 
 # the fault list: name -> weight (sim restarts are rarer: each restarts the world)
 FAULTS = {"loss": 3, "partition": 3, "partition_oneway": 2, "bandwidth": 1, "robot_kill": 2, "robot_pause": 2,
@@ -23,11 +23,9 @@ def pick(rng, names, weights):
     return rng.choices(names, weights=weights, k=1)[0]
 
 
-def truth_size(run):
-    try:
-        return os.path.getsize(os.path.join(run, "truth.jsonl"))
-    except OSError:
-        return 0
+def faults_log(run):
+    with open(os.path.join(run, "faults.jsonl")) as f:
+        return [json.loads(ln) for ln in f if ln.strip()]
 
 
 def one_fault(run, procs, rng, n, out):
@@ -39,7 +37,6 @@ def one_fault(run, procs, rng, n, out):
     one = [rng.choice(robots)]
     targets = one
     checks = []
-    start_off = truth_size(run)
     if kind == "loss":
         everyone = rng.random() < 0.3
         targets = robots if everyone else one
@@ -70,11 +67,11 @@ def one_fault(run, procs, rng, n, out):
     else:
         targets = ["sim"]
         label = "sim restart (the world restarts)"
-    inject_off = truth_size(run)
+    inject = log_event(run, {"fault": "nemesis", "action": "inject", "n": n, "kind": kind, "targets": targets})
     print(f"nemesis {n}: {label} on {targets} for {hold_s:.1f} s", file=out, flush=True)
     if kind != "sim_restart":
         time.sleep(hold_s)
-    heal_off = truth_size(run)
+    heal = log_event(run, {"fault": "nemesis", "action": "heal", "n": n, "kind": kind, "targets": targets})
     why = None
     if kind in ("loss", "partition", "partition_oneway", "bandwidth"):
         faults.heal_network(run, procs)
@@ -86,7 +83,7 @@ def one_fault(run, procs, rng, n, out):
         faults.process_fault(run, procs, "sim", "resume")
     else:
         _, _, why = fleet.restart_sim(run, procs, f"nemesis fault {n}")
-        heal_off = start_off
+    restart = next((e for e in reversed(faults_log(run)) if e["fault"] == "sim_restart"), None)
     # settle: every robot answers again (or say why not)
     sim = newest(procs, "sim")
     live = [r for r in live_records(procs) if r["kind"] in ("robot", "sim")]
@@ -95,29 +92,27 @@ def one_fault(run, procs, rng, n, out):
     with open(os.path.join(run, "truth.jsonl")) as f:
         record = invariants.parse_record(f.read())
     wd = meta.get("watchdog_s") or 0.5
-    if kind in ("partition", "robot_kill", "robot_pause") and not (kind == "partition" and False):
+    # no brain (killed, paused), no link (partitioned both ways or one way: 'out', the sim's watchdog stops
+    # the body; 'in', the robot hears no frames and stops itself): no drive beyond speed x watchdog
+    if kind in ("partition", "partition_oneway", "robot_kill", "robot_pause"):
         for rid in targets:
-            checks.append(invariants.check_no_drive(record, inject_off, heal_off, rid, wd))
-    if kind == "partition_oneway":
-        # 'out': the sim hears nothing from them, its watchdog stops the bodies; 'in': the robots hear no
-        # frames and stop themselves
-        for rid in targets:
-            checks.append(invariants.check_no_drive(record, inject_off, heal_off, rid, wd))
+            checks.append(invariants.check_no_drive(record, inject, heal, rid, wd))
     if kind in ("partition", "partition_oneway"):
         for rid in targets:
-            checks.append(invariants.check_answers_after(record, heal_off, rid))
+            checks.append(invariants.check_answers_after(record, heal, rid))
     if kind == "robot_kill" and meta.get("policy") == "picket":
-        checks.append(invariants.check_followed_again(record, inject_off, one[0]))
-    if kind == "sim_restart":
+        checks.append(invariants.check_followed_again(record, inject["truth_offset"], one[0]))
+    if kind == "sim_restart" and restart is not None:
         for rid in fleet.live_robot_ids(procs):
-            checks.append(invariants.check_drives_after_restart(record, inject_off, rid))
+            checks.append(invariants.check_drives_after_restart(record, restart, rid))
     if kind in ("sim_pause", "robot_pause", "robot_kill", "loss", "bandwidth"):
+        # a restarted robot is a new process (start-up and discovery): 5 s; everything else 2 s
+        within = 5.0 if kind == "robot_kill" else invariants.ANSWER_WITHIN_S
         for rid in (targets if targets != ["sim"] else fleet.live_robot_ids(procs)):
-            checks.append(invariants.check_answers_after(record, heal_off, rid, within_s=5.0 if kind == "robot_kill"
-                                                         else invariants.ANSWER_WITHIN_S, what="answers after heal"))
+            checks.append(invariants.check_answers_after(record, heal, rid, within_s=within))
     checks.append({"check": "fleet healthy after heal", "robot": "all", "ok": settle is None,
                    "detail": settle or "every robot answering"})
-    first = invariants.frames_between(record, inject_off)
+    first = invariants.window(record, inject)
     t = first[0]["t"] if first else None
     return {"n": n, "t": t, "fault": label, "targets": targets, "hold_s": round(hold_s, 2), "checks": checks}
 

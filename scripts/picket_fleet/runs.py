@@ -172,8 +172,8 @@ def failure_reason(log_path, max_len=300):
 
 
 def log_event(run, record):
-    """appends one line to faults.jsonl (faults and fleet events with their wall and sim time)"""
-    record = dict(record)
+    """appends one line to faults.jsonl (faults and fleet events with their wall and sim time); returns
+    the record with both filled in"""
     record.setdefault("wall", round(time.time(), 3))
     # where the truth record stood: the frames after this byte offset came after the event
     try:
@@ -182,3 +182,4 @@ def log_event(run, record):
         record.setdefault("truth_offset", 0)
     with open(os.path.join(run, "faults.jsonl"), "a") as f:
         f.write(json.dumps(record) + "\n")
+    return record

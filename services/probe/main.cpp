@@ -89,8 +89,10 @@ int check_policy(const std::string& name, const std::string& config_path) {
   }
 }
 
-// one frame of truth as one compact JSON line: t, frame, robots {id: [x, y, yaw, speed, online,
-// answered, watchdog_stopped, session]}, intruders {name: [x, y]}, contacts [[a, b]]
+// one frame of truth as one compact JSON line: t, frame, wall (the sim's wall clock), rx (unix time it
+// arrived here), robots {id: [x, y, yaw, speed, online, answered, watchdog_stopped, session, left wheel,
+// right wheel (applied, rad/s)]},
+// intruders {name: [x, y]}, contacts [[a, b]]
 json frame_line(const picket_msg_WorldTruth& w) {
   json robots = json::object();
   json intruders = json::object();
@@ -102,7 +104,8 @@ json frame_line(const picket_msg_WorldTruth& w) {
   }
   for (std::uint32_t i = 0; i < w.robots._length; ++i) {
     const picket_msg_RobotTruth& r = w.robots._buffer[i];
-    json row = {nullptr, nullptr, nullptr, nullptr, r.online, r.frames_answered, r.watchdog_stopped, r.session};
+    json row = {nullptr, nullptr, nullptr, nullptr, r.online, r.frames_answered, r.watchdog_stopped, r.session,
+                r.left_rad_s, r.right_rad_s};
     if (auto b = bodies.find(r.robot_id); b != bodies.end()) {
       const picket_msg_BodyTruth& body = *b->second;
       row[0] = body.x_m;
@@ -119,6 +122,7 @@ json frame_line(const picket_msg_WorldTruth& w) {
   return {{"t", static_cast<double>(w.sim_time_ns) * 1e-9},
           {"frame", w.frame},
           {"wall", w.wall_time_s},
+          {"rx", std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()},
           {"robots", robots},
           {"intruders", intruders},
           {"contacts", contacts}};

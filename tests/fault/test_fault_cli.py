@@ -99,8 +99,8 @@ class Faults(unittest.TestCase):
         heal = self.last_event("network")
         time.sleep(3)
         rec = self.record()
-        self.check(inv.check_no_drive(rec, ev["truth_offset"], heal["truth_offset"], robot, self.meta["watchdog_s"]))
-        self.check(inv.check_answers_after(rec, heal["truth_offset"], robot))
+        self.check(inv.check_no_drive(rec, ev, heal, robot, self.meta["watchdog_s"]))
+        self.check(inv.check_answers_after(rec, heal, robot))
 
     def test_2_partition_both_ways(self):
         self.partition_and_heal(2)
@@ -117,7 +117,7 @@ class Faults(unittest.TestCase):
         self.assertEqual(rc, 0, out)
         heal = self.last_event("network")
         time.sleep(3)
-        self.check(inv.check_answers_after(self.record(), heal["truth_offset"], 1))
+        self.check(inv.check_answers_after(self.record(), heal, 1))
 
     def test_5_robot_kill_pause_restart(self):
         rc, out = self.cli("fault", "robot", "kill", "2")
@@ -127,7 +127,7 @@ class Faults(unittest.TestCase):
         rc, out = self.cli("fault", "robot", "restart", "2")
         self.assertEqual(rc, 0, out)
         heal = self.last_event("robot_restart")
-        self.check(inv.check_no_drive(self.record(), ev["truth_offset"], heal["truth_offset"], 2, self.meta["watchdog_s"]))
+        self.check(inv.check_no_drive(self.record(), ev, heal, 2, self.meta["watchdog_s"]))
         rc, out = self.cli("fault", "robot", "pause", "3")
         self.assertEqual(rc, 0, out)
         ev = self.last_event("robot_pause")
@@ -136,8 +136,8 @@ class Faults(unittest.TestCase):
         self.assertEqual(rc, 0, out)
         heal = self.last_event("robot_resume")
         rec = self.record()
-        self.check(inv.check_no_drive(rec, ev["truth_offset"], heal["truth_offset"], 3, self.meta["watchdog_s"]))
-        self.check(inv.check_answers_after(rec, heal["truth_offset"], 3))
+        self.check(inv.check_no_drive(rec, ev, heal, 3, self.meta["watchdog_s"]))
+        self.check(inv.check_answers_after(rec, heal, 3))
 
     def test_6_sim_pause_and_restart(self):
         rc, out = self.cli("fault", "sim", "pause")
@@ -149,14 +149,14 @@ class Faults(unittest.TestCase):
         time.sleep(3)
         rec = self.record()
         for rid in (1, 2, 3):
-            self.check(inv.check_answers_after(rec, heal["truth_offset"], rid))
+            self.check(inv.check_answers_after(rec, heal, rid))
         rc, out = self.cli("fault", "sim", "restart")
         self.assertEqual(rc, 0, out)
         ev = self.last_event("sim_restart")
         time.sleep(2.5)
         rec = self.record()
         for rid in (1, 2, 3):
-            self.check(inv.check_drives_after_restart(rec, ev["truth_offset"], rid))
+            self.check(inv.check_drives_after_restart(rec, ev, rid))
 
     def test_7_monitor_kill_then_heal(self):
         rc, out = self.cli("fault", "monitor", "kill")

@@ -42,6 +42,22 @@ class NoDrive(unittest.TestCase):
         r = inv.check_no_drive(rec, offset_of(text, 16), None, 1, 0.5)
         self.assertFalse(r["ok"], r["detail"])
 
+    def test_pushed_is_not_driving(self):
+        # stopped at the fault, then an intruder pushes it 0.4 m: every step in contact with "blue"
+        lines = [frame(0.0625 * i, {1: (0, 0, 0.0, True, i)}) for i in range(8)]
+        for i in range(20):
+            fr = frame(0.5 + 0.0625 * i, {1: (0.02 * i, 0, 0.3, True, 8)})
+            fr["contacts"] = [["blue", "robot_1"]]
+            lines.append(fr)
+        text, rec = record(lines)
+        r = inv.check_no_drive(rec, offset_of(text, 8), None, 1, 0.5)
+        self.assertTrue(r["ok"], r["detail"])
+        self.assertIn("pushed 0.380 m in contact with blue", r["detail"])
+        for fr in lines[8:]:
+            fr["contacts"] = []
+        text, rec = record(lines)
+        self.assertFalse(inv.check_no_drive(rec, offset_of(text, 8), None, 1, 0.5)["ok"])
+
     def test_no_frames_is_not_applicable(self):
         text, rec = record([frame(0, {1: (0, 0, 0, True, 0)})])
         self.assertIsNone(inv.check_no_drive(rec, offset_of(text, 1), None, 1, 0.5)["ok"])
@@ -60,6 +76,16 @@ class Answers(unittest.TestCase):
         self.assertFalse(inv.check_answers_after(record(late)[1], 0, 2)["ok"])
         never = [frame(10 + 0.0625 * i, {2: (0, 0, 0, False, 100)}) for i in range(60)]
         self.assertFalse(inv.check_answers_after(record(never)[1], 0, 2)["ok"])
+
+    def test_turning_on_the_spot_is_driving(self):
+        lines = []
+        for i in range(30):
+            fr = frame(0.0625 * i, {1: (0, 0, 0.0, True, i)})
+            fr["robots"]["1"] += [1.0 if i > 12 else 0.0, -1.0 if i > 12 else 0.0]
+            lines.append(fr)
+        r = inv.check_drives_after_restart(record(lines)[1], 0, 1)
+        self.assertTrue(r["ok"], r["detail"])
+        self.assertIn("0.81", r["detail"])
 
     def test_drives_after_restart(self):
         lines = [frame(0.0625 * i, {1: (0, 0, 0.2 if i > 10 else 0.0, True, i)}) for i in range(30)]
@@ -87,6 +113,41 @@ class FollowedAgain(unittest.TestCase):
     def test_following_nothing_is_not_applicable(self):
         text, rec = record([{"claim": 1, "t": 5.0, "target": "", "mode": "search"}])
         self.assertIsNone(inv.check_followed_again(rec, offset_of(text, 1), 1)["ok"])
+
+
+class Window(unittest.TestCase):
+    def test_a_lagging_recorder_does_not_move_the_window(self):
+        # the sim's wall clock starts at unix 1000; frames every 0.1 s; the recorder wrote frames 0-9 on
+        # time, then fell 1 s behind (frames 10-19 arrive 1 s late); the fault happened at unix 1001.5
+        lines = []
+        for i in range(30):
+            fr = frame(0.1 * i, {1: (0.1 * i, 0, 0.3, True, i)})
+            fr["wall"] = 0.1 * i
+            fr["rx"] = 1000 + 0.1 * i + (1.0 if 10 <= i < 20 else 0.0) + 0.002
+            lines.append(fr)
+        text, rec = record(lines)
+        # the fault was logged when the record stood at frame 15 (written at unix ~1002.5 - 1 late)
+        event = {"wall": 1001.5, "truth_offset": offset_of(text, 12)}
+        got = inv.window(rec, event)
+        self.assertAlmostEqual(got[0]["t"], 1.5)
+        self.assertEqual(len(got), 15)
+        # with offsets only, frames before the fault are in the window
+        self.assertEqual(inv.window(rec, offset_of(text, 12))[0]["t"], 1.2000000000000002)
+
+    def test_a_restarted_sim_has_its_own_epoch(self):
+        lines = []
+        for i in range(10):
+            fr = frame(0.1 * i, {1: (0, 0, 0, True, i)})
+            fr["wall"], fr["rx"] = 0.1 * i, 1000 + 0.1 * i
+            lines.append(fr)
+        for i in range(10):  # the new sim: started at unix 1005
+            fr = frame(0.1 * i, {1: (0, 0, 0, True, i)})
+            fr["wall"], fr["rx"] = 0.1 * i, 1005 + 0.1 * i
+            lines.append(fr)
+        text, rec = record(lines)
+        got = inv.window(rec, {"wall": 1004.0, "truth_offset": offset_of(text, 10)})
+        self.assertEqual(len(got), 10)
+        self.assertEqual(got[0]["rx"], 1005)
 
 
 class Table(unittest.TestCase):
