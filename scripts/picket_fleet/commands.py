@@ -249,6 +249,8 @@ def cmd_add(args):
     why = wait_healthy(run, sim, [sim, rec], [args.id], fleet.HEALTH_TIMEOUT_S, sim_log_offset=sim_off)
     if why:
         stop([rec])
+        rec["removed"] = True  # not a fault for 'fault heal' to undo
+        save_procs(run, procs)
         raise UserError(f"robot {args.id} did not join: {why}; stopped it", 1)
     print(f"picket: robot {args.id} started (pid {rec['pid']}), spawned and answering frames")
     return 0

@@ -135,8 +135,10 @@ def check_no_drive(record, start, end, rid, watchdog_s):
             driven += step
         if wheels_on(b):
             wheel_s += fr["t"] - prev["t"]
+    answered = pos[-1]["robots"][str(rid)][5] - pos[0]["robots"][str(rid)][5]
     detail = (f"drove {driven:.3f} m, limit {limit:.3f} m (speed {v:.2f} m/s x ({watchdog_s:g} + "
-              f"{WATCHDOG_MARGIN_S:g}) s + {COAST_M:g} m); wheels on {wheel_s:.2f} s")
+              f"{WATCHDOG_MARGIN_S:g}) s + {COAST_M:g} m); wheels on {wheel_s:.2f} s; the sim counted "
+              f"{answered} answers in the window")
     if pushers:
         detail += f"; pushed {pushed:.3f} m in contact with {', '.join(sorted(pushers))}"
     return {"check": "no drive without brain", "robot": rid, "ok": driven <= limit, "detail": detail}
@@ -188,8 +190,12 @@ def check_drives_after_restart(record, restart, rid, within_s=ANSWER_WITHIN_S):
     # every frame past that offset is the new world's
     seg = window(record, restart)
     dt = first_drive_after(seg, rid)
+    rows = [fr["robots"][str(rid)] for fr in seg if str(rid) in fr["robots"]]
+    seen = (f" in {len(seg)} frames ({seg[-1]['t'] - seg[0]['t']:.1f} s): online in {sum(1 for r in rows if r[4])}, "
+            f"answered {rows[-1][5] - rows[0][5] if rows else 0}, watchdog-stopped in "
+            f"{sum(1 for r in rows if r[6])}") if seg else " (no frames of the new sim)"
     return {"check": "drives after sim restart", "robot": rid, "ok": dt is not None and dt <= within_s,
-            "detail": f"drove {dt:.2f} s after the new sim's first frame" if dt is not None else "never drove"}
+            "detail": f"drove {dt:.2f} s after the new sim's first frame" if dt is not None else "never drove" + seen}
 
 
 def check_followed_again(record, kill_off, rid, within_s=ANSWER_WITHIN_S):
