@@ -58,16 +58,18 @@ def loss(run, procs, robots, percent, direction):
     fid = fault_id(run)
     tag = f"fault-{fid}"
     hosts = [f"r{r}" for r in robots]
+    rules = {h: [] for h in net["hosts"]}
     for h in hosts:
         if direction in ("in", "both"):
-            netns.nft_rule(net, h, f"meta l4proto udp numgen random mod 100 < {pc} drop", tag)
+            rules[h].append(f"meta l4proto udp numgen random mod 100 < {pc} drop")
     if direction in ("out", "both"):
         for other in net["hosts"]:
-            if other not in hosts or len(hosts) > 1:
-                srcs = [h for h in hosts if h != other]
-                if srcs:
-                    netns.nft_rule(net, other, f"ip saddr {addr_set(net, srcs)} meta l4proto udp numgen random "
-                                               f"mod 100 < {pc} drop", tag)
+            srcs = [h for h in hosts if h != other]
+            # a robot's own datagrams dropped where they arrive: at every other host (and with 'both',
+            # not twice at a robot of the group that already drops everything it receives)
+            if srcs and not (direction == "both" and other in hosts):
+                rules[other].append(f"ip saddr {addr_set(net, srcs)} meta l4proto udp numgen random mod 100 < {pc} drop")
+    netns.nft_rules(net, rules, tag)
     rec = {"id": fid, "t": sim_time_now(run), "fault": "loss", "action": "inject", "robots": robots,
            "percent": pc, "direction": direction}
     log_event(run, rec)
@@ -82,12 +84,14 @@ def partition(run, procs, robots, oneway=None):
     tag = f"fault-{fid}"
     group = [f"r{r}" for r in robots]
     outside = [h for h in net["hosts"] if h not in group]
+    rules = {h: [] for h in net["hosts"]}
     if oneway in (None, "in"):
         for h in group:
-            netns.nft_rule(net, h, f"ip saddr != {addr_set(net, group)} drop", tag)
+            rules[h].append(f"ip saddr != {addr_set(net, group)} drop")
     if oneway in (None, "out"):
         for h in outside:
-            netns.nft_rule(net, h, f"ip saddr {addr_set(net, group)} drop", tag)
+            rules[h].append(f"ip saddr {addr_set(net, group)} drop")
+    netns.nft_rules(net, rules, tag)
     rec = {"id": fid, "t": sim_time_now(run), "fault": "partition", "action": "inject", "robots": robots,
            "direction": oneway or "both"}
     log_event(run, rec)

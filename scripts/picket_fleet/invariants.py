@@ -13,6 +13,7 @@ import math
 WATCHDOG_MARGIN_S = 0.2   # the fault's moment is known to one frame (64 ms) plus the injection's own lag
 COAST_M = 0.05            # a stopped Pioneer's coasting and contact give-way
 ANSWER_WITHIN_S = 2.0
+WHEEL_RADIUS_M = 0.0975   # the Pioneer 3-DX's (scenario.hpp kPioneerWheelRadius_m): wheel speeds to m/s
 
 
 def parse_record(text):
@@ -78,7 +79,8 @@ def claims_between(record, start_off, end_off=None):
 
 
 def speed_before(record, first, rid, window_s=1.0):
-    """the fastest the robot moved in the second before frame `first`"""
+    """the robot's speed in the second before frame `first`: the fastest it moved or was commanded to
+    move (a robot accelerating from rest when it lost its brain drives on its last command)"""
     before = []
     for _, r in record:
         if r is first:
@@ -94,8 +96,15 @@ def speed_before(record, first, rid, window_s=1.0):
             break
         row = fr["robots"].get(str(rid))
         if row and row[3] is not None:
-            v = max(v, row[3])
+            v = max(v, row[3], commanded_speed(row))
     return v
+
+
+def commanded_speed(row):
+    """the forward speed the applied wheel speeds give (0 in records without them)"""
+    if len(row) < 10 or row[8] is None:
+        return 0.0
+    return max(abs(row[8]), abs(row[9])) * WHEEL_RADIUS_M
 
 
 def touching(frame, rid):
@@ -118,7 +127,8 @@ def check_no_drive(record, start, end, rid, watchdog_s):
     pos = [fr for fr in frames if str(rid) in fr["robots"] and fr["robots"][str(rid)][0] is not None]
     if len(pos) < 2:
         return {"check": "no drive without brain", "robot": rid, "ok": None, "detail": "no frames in the window"}
-    v = max(speed_before(record, frames[0], rid), pos[0]["robots"][str(rid)][3] or 0.0)
+    row0 = pos[0]["robots"][str(rid)]
+    v = max(speed_before(record, frames[0], rid), row0[3] or 0.0, commanded_speed(row0))
     limit = v * (watchdog_s + WATCHDOG_MARGIN_S) + COAST_M
     driven = pushed = wheel_s = 0.0
     pushers = set()

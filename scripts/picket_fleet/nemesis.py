@@ -88,7 +88,9 @@ def one_fault(run, procs, rng, n, out):
     sim = newest(procs, "sim")
     live = [r for r in live_records(procs) if r["kind"] in ("robot", "sim")]
     settle = why or wait_healthy(run, sim, live, fleet.live_robot_ids(procs), 20.0)
-    time.sleep(0.5)
+    # the checks need their whole window recorded: 2 s after the heal (and after a new sim's start)
+    since = restart["wall"] if kind == "sim_restart" and restart is not None else heal["wall"]
+    time.sleep(max(0.5, since + invariants.ANSWER_WITHIN_S + 0.5 - time.time()))
     with open(os.path.join(run, "truth.jsonl")) as f:
         record = invariants.parse_record(f.read())
     wd = meta.get("watchdog_s") or 0.5

@@ -42,6 +42,18 @@ class NoDrive(unittest.TestCase):
         r = inv.check_no_drive(rec, offset_of(text, 16), None, 1, 0.5)
         self.assertFalse(r["ok"], r["detail"])
 
+    def test_accelerating_from_rest_drives_on_its_last_command(self):
+        # at rest when killed, wheels commanded at 3 rad/s (0.29 m/s): the sim drives on for the watchdog
+        lines = []
+        for i in range(30):
+            x = 0.0 if i < 8 else 0.29 * min(0.0625 * (i - 8), 0.45)
+            fr = frame(0.0625 * i, {1: (x, 0, 0.0 if i < 9 else 0.29, True, min(i, 8))})
+            fr["robots"]["1"] += [3.0, 3.0] if i < 15 else [0.0, 0.0]
+            lines.append(fr)
+        text, rec = record(lines)
+        r = inv.check_no_drive(rec, offset_of(text, 8), None, 1, 0.5)
+        self.assertTrue(r["ok"], r["detail"])
+
     def test_pushed_is_not_driving(self):
         # stopped at the fault, then an intruder pushes it 0.4 m: every step in contact with "blue"
         lines = [frame(0.0625 * i, {1: (0, 0, 0.0, True, i)}) for i in range(8)]
