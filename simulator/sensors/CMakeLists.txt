@@ -24,3 +24,8 @@ picket_add_flags(bench_shm)
 add_executable(bench_discovery_node bench/bench_discovery_node.cpp)
 target_link_libraries(bench_discovery_node PRIVATE picket_bench_frames_idl CycloneDDS::ddsc)
 picket_add_flags(bench_discovery_node)
+
+# bench_sensor_pool: one frame's sensors for 64 robots, serial and on the pool
+add_executable(bench_sensor_pool bench/bench_sensor_pool.cpp)
+target_link_libraries(bench_sensor_pool PRIVATE picket_sensors)
+picket_add_flags(bench_sensor_pool)

@@ -5,6 +5,15 @@
 #include "picket/sim/world.hpp"
 
 namespace picket::sim {
+namespace {
+
+constexpr std::uint64_t kClosed = 0xFFFFFFFFULL;  // the slot half of job_ while no job is open
+
+constexpr std::uint64_t job_word(std::uint32_t generation, std::uint64_t slot) {
+  return (static_cast<std::uint64_t>(generation) << 32) | slot;
+}
+
+}  // namespace
 
 // one pool thread and the ODE rays it casts
 struct SensorPool::Worker {
@@ -15,6 +24,7 @@ struct SensorPool::Worker {
 
 SensorPool::SensorPool(const World& world, CameraRig& cameras, unsigned threads)
     : world_(&world), cameras_(&cameras), own_sonar_(world.scenario().sonar) {
+  job_.store(job_word(0, kClosed), std::memory_order_relaxed);
   if (threads == 0) threads = std::max(1U, std::thread::hardware_concurrency());
   for (unsigned i = 1; i < threads; ++i) {
     workers_.push_back(std::make_unique<Worker>(world.scenario().sonar));
@@ -47,8 +57,9 @@ void SensorPool::sense_all(const std::vector<std::uint32_t>& ids, bool with_came
 void SensorPool::run_job(const std::vector<std::uint32_t>& ids, bool with_camera,
                          const std::function<void(const RobotSensing&)>* on_ready) {
   const std::size_t n = ids.size();
-  // everything shared is prepared here, on one thread: ODE's lazy geom boxes, the noise streams,
-  // the result slots; the readers then only write their own slot and their robot's own state
+  // everything shared is prepared here, on one thread, while no job is open: ODE's lazy geom boxes,
+  // the noise streams, the result slots; the readers then only write their own slot and their
+  // robot's own state
   Sonar::refresh_geoms(*world_);
   slot_noise_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -57,58 +68,67 @@ void SensorPool::run_job(const std::vector<std::uint32_t>& ids, bool with_camera
   results_.assign(n, RobotSensing{});
   if (with_camera) missing_.resize(n);
   if (done_capacity_ < n) {
-    done_ = std::make_unique<std::atomic<bool>[]>(n);
-    done_capacity_ = n;
+    // the old flags stay allocated: a worker may still be inside its notify of the last job
+    done_capacity_ = std::max<std::size_t>(n, 2 * done_capacity_);
+    done_arrays_.push_back(std::make_unique<std::atomic<bool>[]>(done_capacity_));
+    done_ = done_arrays_.back().get();
   }
   for (std::size_t i = 0; i < n; ++i) done_[i].store(false, std::memory_order_relaxed);
   ids_ = &ids;
   with_camera_ = with_camera;
-  next_slot_.store(0, std::memory_order_relaxed);
+  job_size_.store(n, std::memory_order_relaxed);
 
   // a robot named twice would be read by two threads at once (its noise, its view): serially then
   std::vector<std::uint32_t> sorted(ids);
   std::sort(sorted.begin(), sorted.end());
   const bool distinct = std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
-  const bool parallel = !workers_.empty() && n > 1 && distinct;
-  if (parallel) {
-    busy_workers_.store(static_cast<unsigned>(workers_.size()), std::memory_order_relaxed);
-    generation_.fetch_add(1, std::memory_order_release);
-    generation_.notify_all();
-  }
-  // the calling thread reads too, and hands results out in order as they complete
-  // no worker may still hold this job's state when the call returns (or throws from on_ready)
-  auto join_job = [&] {
-    if (!parallel) return;
-    next_slot_.store(n, std::memory_order_relaxed);
-    for (unsigned busy = busy_workers_.load(std::memory_order_acquire); busy != 0;
-         busy = busy_workers_.load(std::memory_order_acquire)) {
-      busy_workers_.wait(busy, std::memory_order_acquire);
+  if (workers_.empty() || n < 2 || !distinct) {
+    for (std::size_t i = 0; i < n; ++i) {
+      read_one(own_sonar_, i);
+      if (on_ready != nullptr) (*on_ready)(results_[i]);
     }
-  };
+    return;
+  }
+  const std::uint32_t generation = ++job_generation_;
+  job_.store(job_word(generation, 0), std::memory_order_release);
+  generation_.fetch_add(1, std::memory_order_release);
+  generation_.notify_all();
+  // the calling thread reads too, and hands results out in order as they complete; it never waits
+  // for a worker that has not claimed a slot (one the scheduler has not woken yet costs nothing)
   std::size_t delivered = 0;
   try {
     while (delivered < n) {
       if (done_[delivered].load(std::memory_order_acquire)) {
         if (on_ready != nullptr) (*on_ready)(results_[delivered]);
         ++delivered;
-      } else if (!take_and_read(own_sonar_)) {
+      } else if (!take_and_read(own_sonar_, generation)) {
         done_[delivered].wait(false, std::memory_order_acquire);
       }
     }
   } catch (...) {
-    join_job();
+    // no slot is claimed after this, and the claimed ones finish before the job's state changes
+    const std::uint64_t claimed = job_.exchange(job_word(generation, kClosed), std::memory_order_acq_rel) & kClosed;
+    for (std::size_t i = delivered; i < std::min<std::uint64_t>(claimed, n); ++i) {
+      done_[i].wait(false, std::memory_order_acquire);
+    }
     throw;
   }
-  join_job();
+  job_.store(job_word(generation, kClosed), std::memory_order_release);
 }
 
-bool SensorPool::take_and_read(Sonar& sonar) {
-  const std::size_t slot = next_slot_.fetch_add(1, std::memory_order_relaxed);
-  if (slot >= ids_->size()) return false;
-  read_one(sonar, slot);
-  done_[slot].store(true, std::memory_order_release);
-  done_[slot].notify_one();
-  return true;
+bool SensorPool::take_and_read(Sonar& sonar, std::uint32_t generation) {
+  std::uint64_t word = job_.load(std::memory_order_acquire);
+  for (;;) {
+    const std::uint64_t slot = word & kClosed;
+    if ((word >> 32) != generation || slot >= job_size_.load(std::memory_order_relaxed)) return false;
+    if (job_.compare_exchange_weak(word, word + 1, std::memory_order_acq_rel, std::memory_order_acquire)) {
+      read_one(sonar, static_cast<std::size_t>(slot));
+      std::atomic<bool>& done = done_[slot];
+      done.store(true, std::memory_order_release);
+      done.notify_one();
+      return true;
+    }
+  }
 }
 
 void SensorPool::read_one(Sonar& sonar, std::size_t slot) {
@@ -128,14 +148,15 @@ void SensorPool::read_one(Sonar& sonar, std::size_t slot) {
 
 void SensorPool::worker_loop(Worker& worker) {
   OdeLibrary::prepare_thread();
-  std::uint64_t seen = 0;
+  std::uint32_t seen = 0;
   for (;;) {
     generation_.wait(seen, std::memory_order_acquire);
     seen = generation_.load(std::memory_order_acquire);
     if (stopping_.load(std::memory_order_relaxed)) return;
-    while (take_and_read(worker.sonar)) {
+    // whichever job is open now (a late wake-up may find a newer one, or none)
+    const auto open = static_cast<std::uint32_t>(job_.load(std::memory_order_acquire) >> 32);
+    while (take_and_read(worker.sonar, open)) {
     }
-    if (busy_workers_.fetch_sub(1, std::memory_order_acq_rel) == 1) busy_workers_.notify_one();
   }
 }
 

@@ -53,7 +53,7 @@ class SensorPool {
   void run_job(const std::vector<std::uint32_t>& ids, bool with_camera,
                const std::function<void(const RobotSensing&)>* on_ready);
   void read_one(Sonar& sonar, std::size_t slot);
-  bool take_and_read(Sonar& sonar);
+  bool take_and_read(Sonar& sonar, std::uint32_t generation);
   void worker_loop(Worker& worker);
 
   const World* world_;
@@ -62,18 +62,24 @@ class SensorPool {
   std::map<std::uint32_t, RandomStream> noise_;    // each robot's sonar noise, whoever reads it
   std::vector<std::unique_ptr<Worker>> workers_;
 
-  // the job of the current call (written before the generation is published)
+  // the job of the current call, written while no job is open
   const std::vector<std::uint32_t>* ids_{nullptr};
   bool with_camera_{false};
   std::vector<RandomStream*> slot_noise_;
   std::vector<RobotSensing> results_;
   std::vector<CameraView> missing_;                // a view per slot for ids the rig has no camera for
-  std::unique_ptr<std::atomic<bool>[]> done_;
+  std::vector<std::unique_ptr<std::atomic<bool>[]>> done_arrays_;  // the newest is in use; older ones
+                                                   // stay alive for a worker's late notify
+  std::atomic<bool>* done_{nullptr};
   std::size_t done_capacity_{0};
-  std::atomic<std::size_t> next_slot_{0};
-  std::atomic<std::uint64_t> generation_{0};       // bumped to start a job (or to stop)
+  std::atomic<std::size_t> job_size_{0};
+  // generation (high 32 bits) and next unclaimed slot (low 32 bits): a slot is claimed by a
+  // compare-exchange of the whole word, so a reader late from an earlier job can never claim a slot
+  // of the next one; kClosed in the slot half means no job is open
+  std::atomic<std::uint64_t> job_{0};
+  std::uint32_t job_generation_{0};                // the last job opened to the workers
+  std::atomic<std::uint32_t> generation_{0};       // bumped (and notified) when a job opens or to stop
   std::atomic<bool> stopping_{false};              // set before the last bump: workers leave
-  std::atomic<unsigned> busy_workers_{0};          // workers still inside the current job
 };
 
 }  // namespace picket::sim
