@@ -136,7 +136,8 @@ TEST_CASE("secure fleet: outsiders without a certificate or with a foreign autho
           "[security]") {
   isolate_dds();
   const std::string dir = make_temp_dir("picket-secure-test");
-  const std::string fleet = prepare(dir + "/fleet", "1,2,3");
+  // robot 3 is issued later, once the sim runs (picket add)
+  const std::string fleet = prepare(dir + "/fleet", "1,2");
   // a second authority issuing identities with the fleet's very names (CN=monitor), with every right
   prepare(dir + "/foreign", "");
   const std::string foreign = foreign_with_all_rights(dir + "/foreign");
@@ -163,6 +164,8 @@ TEST_CASE("secure fleet: outsiders without a certificate or with a foreign autho
                    {bin_path("picket-sim"), "--scenario", std::string(PICKET_SOURCE_DIR) + "/scenarios/thesis.yaml",
                     "--clock", "lockstep", "--wait-robots", "3", "--wait-truth-readers", "1", "--duration", "12"},
                    dir + "/sim.log");
+  REQUIRE(run_shell("python3 " + std::string(PICKET_SECURE_SCRIPT) + " add-robot --dir " + dir + "/fleet --id 3",
+                    dir + "/add-3.log") == 0);
   std::vector<std::unique_ptr<ChildProcess>> robots;
   for (int id : {1, 2, 3}) {
     robots.push_back(start(fleet + "robot-" + std::to_string(id) + ".xml",
@@ -178,7 +181,8 @@ TEST_CASE("secure fleet: outsiders without a certificate or with a foreign autho
   const auto by_plain = plain.finish();
   const auto by_foreign = foreign_ca.finish();
 
-  {  // the secure fleet itself works: every robot answered, claimed and was driven by its own process
+  {  // the secure fleet itself works: every robot (robot 3 issued after the sim started) answered, claimed
+     // and was driven by its own process
     CHECK(num(seen, "truth") > 100);
     CHECK(num(seen, "claim_robots") == 3);
     CHECK(num(seen, "answered") > 100);
