@@ -6,8 +6,8 @@
   picket_secure.py show --dir RUN
 
 `prepare` creates, under RUN/security/: a fleet certificate authority (ca/ca.pem, ca/ca.key), one
-identity (certificate + private key) per process (sim, monitor, bridge, teleop, robot-N), the fleet's
-governance (signed), one permissions document per process (signed) and one Cyclone DDS config per
+identity (certificate + private key) per process (sim, monitor, recorder, bridge, teleop, robot-N), the
+fleet's governance (signed), one permissions document per process (signed) and one Cyclone DDS config per
 process (configs/<name>.xml): the project's loopback config (idl/cyclonedds-loopback.xml) with a
 <Security> section added. Each process is started with CYCLONEDDS_URI=file://<its config>.
 `add-robot` issues the identity, permissions and config of one more robot with the same authority.
@@ -16,13 +16,14 @@ Rights (see docs/SECURITY.md): robot N publishes robot/N/wheels, fleet/robots an
 subscribes to robot/N/sonar, robot/N/rgbd, fleet/* and sim/events; the sim publishes robot/*/sonar,
 robot/*/rgbd, sim/truth and sim/events and subscribes to robot/*/wheels, fleet/robots and
 intruder/*/wheels; the monitor subscribes to everything and publishes nothing; the bridge subscribes to
-everything and publishes robot/N/wheels only for the robots named with --drive; teleop publishes
-intruder/*/wheels. fleet/robots and fleet/claims are written by every robot: DDS permissions cannot tell
+everything and publishes robot/N/wheels only for the robots named with --drive; the recorder (the
+fleet's truth record) only reads; teleop publishes intruder/*/wheels. fleet/robots and fleet/claims are written by every robot: DDS permissions cannot tell
 one key from another, so who may speak for robot N there is decided by the processes (identity by
 writer), not by these files.
 
-Used as a module by scripts/picket_cli.py:  prepare(run_dir, robot_ids) -> {process name: config path},
-add_robot(run_dir, robot_id) -> config path.
+Used as a module by the fleet CLI:  prepare(run_dir, robot_ids) -> {process name: config path},
+add_robot(run_dir, robot_id) -> config path, config_from(run_dir, name, base_config) -> config path (a
+network namespace host's config with the process's security added), configs(run_dir).
 """
 
 import argparse
@@ -60,12 +61,12 @@ def robot_rights(robot_id):
 
 
 def process_rights(name, drive_ids=()):
-    """(publish, subscribe) topic patterns of a process by its name (sim, monitor, bridge, teleop,
-    robot-N); DDS topic patterns are fnmatch patterns on the topic name ('*' also matches '/')"""
+    """(publish, subscribe) topic patterns of a process by its name (sim, monitor, recorder, bridge,
+    teleop, robot-N); DDS topic patterns are fnmatch patterns on the topic name ('*' also matches '/')"""
     if name == "sim":
         return (["robot/*/sonar", "robot/*/rgbd", "sim/truth", "sim/events"],
                 ["robot/*/wheels", "fleet/robots", "intruder/*/wheels"])
-    if name == "monitor":
+    if name in ("monitor", "recorder"):
         return ([], ["*"])
     if name == "bridge":
         return (["robot/%d/wheels" % i for i in sorted(drive_ids)], ["*"])
@@ -74,7 +75,7 @@ def process_rights(name, drive_ids=()):
     m = re.fullmatch(r"robot-([0-9]+)", name)
     if m:
         return robot_rights(int(m.group(1)))
-    raise SecureError("unknown process name '%s' (sim, monitor, bridge, teleop or robot-N)" % name)
+    raise SecureError("unknown process name '%s' (sim, monitor, recorder, bridge, teleop or robot-N)" % name)
 
 
 def check_robot_id(value):
@@ -307,7 +308,7 @@ def check_domain(value):
     return d
 
 
-def prepare(run_dir, robot_ids, protection="encrypt", drive_ids=(), extra=("bridge", "teleop"), domain=None):
+def prepare(run_dir, robot_ids, protection="encrypt", drive_ids=(), extra=("recorder", "bridge", "teleop"), domain=None):
     """A new fleet authority under run_dir/security and one identity, permissions document and config
     for the sim, the monitor, each robot id and the `extra` processes; {process name: config path}.
     `protection`: what topic data gets (encrypt, sign, none: authenticated and access-controlled only).
@@ -346,6 +347,20 @@ def add_robot(run_dir, robot_id):
     if name in state["processes"] and os.path.exists(state["processes"][name]):
         return state["processes"][name]
     return add_process(sec, state, name)
+
+
+def config_from(run_dir, name, base_path):
+    """A secure config of process `name` built on another base config than the loopback one (a network
+    namespace host's, picket up --netns); its path. The identity and permissions are the prepared ones."""
+    sec = security_dir(run_dir)
+    state = load_state(sec)
+    if name not in state["processes"]:
+        raise SecureError("%s: no identity for '%s' (prepare or add-robot first)" % (sec, name))
+    stem = os.path.splitext(os.path.basename(base_path))[0]
+    conf = os.path.join(sec, "configs", "%s.%s.xml" % (name, stem))
+    with open(conf, "w") as f:
+        f.write(config_xml(sec, name, state.get("domain", 0) if name == "bridge" else None, base_path))
+    return conf
 
 
 def configs(run_dir):

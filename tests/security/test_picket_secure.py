@@ -27,8 +27,9 @@ class Rights(unittest.TestCase):
         self.assertIn("robot/*/wheels", sub)
         self.assertIn("fleet/robots", sub)
 
-    def test_monitor_only_reads(self):
+    def test_monitor_and_recorder_only_read(self):
         self.assertEqual(ps.process_rights("monitor"), ([], ["*"]))
+        self.assertEqual(ps.process_rights("recorder"), ([], ["*"]))
 
     def test_bridge_drives_only_the_robots_it_was_given(self):
         self.assertEqual(ps.process_rights("bridge", [3, 1])[0], ["robot/1/wheels", "robot/3/wheels"])
@@ -108,6 +109,23 @@ class Configs(unittest.TestCase):
                 ps.config_xml("/s", "sim", base_path=f.name)
         finally:
             os.remove(f.name)
+
+    def test_a_namespace_host_config_gets_the_same_security(self):
+        with tempfile.TemporaryDirectory() as d:
+            sec = ps.security_dir(d)
+            os.makedirs(os.path.join(sec, "configs"))
+            ps.save_state(sec, {"protection": "encrypt", "drive": [], "domain": 0,
+                                "processes": {"robot-2": os.path.join(sec, "configs", "robot-2.xml")}})
+            base = os.path.join(d, "host-r2.xml")
+            with open(base, "w") as f:
+                f.write(open(ps.LOOPBACK_CONFIG).read().replace("${PICKET_DDS_INTERFACE:-lo}", "veth-r2"))
+            root = ET.parse(ps.config_from(d, "robot-2", base)).getroot()
+            dom = root.find(NS + "Domain")
+            self.assertEqual(dom.find(NS + "General/" + NS + "Interfaces/" + NS + "NetworkInterface").get("name"),
+                             "veth-r2")
+            self.assertIsNotNone(dom.find(NS + "Security"))
+            with self.assertRaises(ps.SecureError):
+                ps.config_from(d, "robot-3", base)
 
     def test_add_robot_without_an_authority_is_a_clear_error(self):
         with tempfile.TemporaryDirectory() as d:
