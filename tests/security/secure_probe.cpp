@@ -23,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -166,7 +167,12 @@ std::size_t take_from_others(Maybe<R>& r, const dds_guid_t& self, F&& on) {
   }
 }
 
-int run(const wire::ShutdownSignal& stop, bool watching, bool attacking, std::uint32_t robot, double seconds) {
+int run(const wire::ShutdownSignal& stop, bool watching, bool attacking, std::uint32_t robot, double seconds,
+        const std::string& latency_log) {
+  // watch: one "wall_s robot_id latency_ms" line per newly answered frame of any robot (bench_secure)
+  std::FILE* lat = latency_log.empty() ? nullptr : std::fopen(latency_log.c_str(), "w");
+  if (!latency_log.empty() && lat == nullptr) throw std::runtime_error("cannot write " + latency_log);
+  std::map<std::uint32_t, std::uint64_t> last_answered;
   wire::Participant p;
   const dds_guid_t self = guid_of(p);
   Discovery discovery(p, self);
@@ -241,6 +247,10 @@ int run(const wire::ShutdownSignal& stop, bool watching, bool attacking, std::ui
       seen.truth += take_from_others(truth, self, [&](const picket_msg_WorldTruth& t) {
         for (std::uint32_t k = 0; k < t.robots._length; ++k) {
           const picket_msg_RobotTruth& r = t.robots._buffer[k];
+          if (lat != nullptr && r.frames_answered > 0 && last_answered[r.robot_id] != r.last_answered_frame) {
+            last_answered[r.robot_id] = r.last_answered_frame;
+            std::fprintf(lat, "%.6f %u %.4f\n", wall_s(), r.robot_id, static_cast<double>(r.last_latency_ms));
+          }
           if (r.robot_id == kGhostId) ++seen.ghost_frames;
           if (r.robot_id != robot) continue;
           seen.answered = std::max(seen.answered, r.frames_answered);
@@ -260,6 +270,7 @@ int run(const wire::ShutdownSignal& stop, bool watching, bool attacking, std::ui
     seen.sonar += take_from_others(sonar, self, [](const picket_msg_SonarScan&) {});
     seen.claims += take_from_others(claims, self, [&](const picket_msg_Claim& c) { seen.claim_ids.insert(c.robot_id); });
   }
+  if (lat != nullptr) std::fclose(lat);
   discovery.poll();
   say("participants", std::to_string(discovery.participants()));
   say("fleet_topics", std::to_string(discovery.topics().size()));
@@ -318,7 +329,7 @@ int create(const std::string& name, bool writer) {
 int main(int argc, char** argv) {
   wire::ShutdownSignal stop;
   CLI::App app{"picket-secure-probe: a participant for the DDS Security tests"};
-  std::string mode, config, topic, as = "writer";
+  std::string mode, config, topic, as = "writer", latency_log;
   std::uint32_t robot = 1;
   double seconds = 5.0;
   app.add_option("--mode", mode, "watch, attack, outsider (both) or create")
@@ -328,11 +339,12 @@ int main(int argc, char** argv) {
   app.add_option("--robot", robot, "robot id watched or attacked")->check(CLI::Range(1u, 1000000u));
   app.add_option("--seconds", seconds, "how long to watch or attack")->check(CLI::Range(0.0, 3600.0));
   app.add_option("--topic", topic, "create: topic name");
+  app.add_option("--latency-log", latency_log, "watch: write each answered frame's latency to this file");
   app.add_option("--as", as, "create: writer or reader")->check(CLI::IsMember({"writer", "reader"}));
   CLI11_PARSE(app, argc, argv);
   if (!config.empty()) ::setenv("CYCLONEDDS_URI", ("file://" + config).c_str(), 1);
   try {
-    if (mode != "create") return run(stop, mode != "attack", mode != "watch", robot, seconds);
+    if (mode != "create") return run(stop, mode != "attack", mode != "watch", robot, seconds, latency_log);
     if (topic.empty()) {
       std::cerr << "picket-secure-probe: --mode create needs --topic\n";
       return 2;

@@ -255,3 +255,35 @@ TEST_CASE("secure fleet: each identity may create exactly the endpoints its perm
     CHECK(r.count("error") == 1);
   }
 }
+
+TEST_CASE("control: without security the same outsider discovers the fleet, reads it and its writers match",
+          "[security]") {
+  // the outsiders' zeros above mean something only if the probe sees a fleet that does not keep it out;
+  // it joins once robot 1 is up (an outsider first would own robot 1's id: a plain fleet's weakness)
+  isolate_dds();
+  const std::string dir = make_temp_dir("picket-secure-control");
+  auto sim = start(kLoopbackConfig,
+                   {bin_path("picket-sim"), "--scenario", std::string(PICKET_SOURCE_DIR) + "/scenarios/thesis.yaml",
+                    "--clock", "lockstep", "--wait-robots", "1", "--wait-truth-readers", "1", "--duration", "3"},
+                   dir + "/sim.log");
+  auto robot = start(kLoopbackConfig, {bin_path("picket-robot"), "--id", "1"}, dir + "/robot-1.log");
+  const auto up_by = std::chrono::steady_clock::now() + 60s;
+  while (read_file(dir + "/sim.log").find("event spawned robot 1 ") == std::string::npos &&
+         std::chrono::steady_clock::now() < up_by) {
+    std::this_thread::sleep_for(20ms);
+  }
+  Probe outsider(kLoopbackConfig, {"--mode", "outsider", "--robot", "1", "--seconds", "300"}, dir + "/outsider.log");
+  REQUIRE(outsider.wait_ready(30s));
+  const auto sim_status = sim->wait(120s);
+  INFO("sim log:\n" << read_file(dir + "/sim.log"));
+  REQUIRE(sim_status.has_value());
+  const auto seen = outsider.finish();
+  CHECK(num(seen, "fleet_topics") >= 5);
+  CHECK(num(seen, "truth") > 10);
+  CHECK(num(seen, "events") > 0);
+  CHECK(num(seen, "presence") > 0);
+  CHECK(num(seen, "claims") > 10);
+  CHECK(num(seen, "sonar") > 10);
+  CHECK(num(seen, "wheels_matched") >= 1);
+  CHECK(num(seen, "presence_matched") >= 1);
+}
