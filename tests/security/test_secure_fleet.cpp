@@ -136,7 +136,8 @@ TEST_CASE("secure fleet: outsiders without a certificate or with a foreign autho
           "[security]") {
   isolate_dds();
   const std::string dir = make_temp_dir("picket-secure-test");
-  const std::string fleet = prepare(dir + "/fleet", "1,2,3");
+  // robot 3 is issued later, once the sim runs (picket add)
+  const std::string fleet = prepare(dir + "/fleet", "1,2");
   // a second authority issuing identities with the fleet's very names (CN=monitor), with every right
   prepare(dir + "/foreign", "");
   const std::string foreign = foreign_with_all_rights(dir + "/foreign");
@@ -163,6 +164,8 @@ TEST_CASE("secure fleet: outsiders without a certificate or with a foreign autho
                    {bin_path("picket-sim"), "--scenario", std::string(PICKET_SOURCE_DIR) + "/scenarios/thesis.yaml",
                     "--clock", "lockstep", "--wait-robots", "3", "--wait-truth-readers", "1", "--duration", "12"},
                    dir + "/sim.log");
+  REQUIRE(run_shell("python3 " + std::string(PICKET_SECURE_SCRIPT) + " add-robot --dir " + dir + "/fleet --id 3",
+                    dir + "/add-3.log") == 0);
   std::vector<std::unique_ptr<ChildProcess>> robots;
   for (int id : {1, 2, 3}) {
     robots.push_back(start(fleet + "robot-" + std::to_string(id) + ".xml",
@@ -178,7 +181,8 @@ TEST_CASE("secure fleet: outsiders without a certificate or with a foreign autho
   const auto by_plain = plain.finish();
   const auto by_foreign = foreign_ca.finish();
 
-  {  // the secure fleet itself works: every robot answered, claimed and was driven by its own process
+  {  // the secure fleet itself works: every robot (robot 3 issued after the sim started) answered, claimed
+     // and was driven by its own process
     CHECK(num(seen, "truth") > 100);
     CHECK(num(seen, "claim_robots") == 3);
     CHECK(num(seen, "answered") > 100);
@@ -250,4 +254,36 @@ TEST_CASE("secure fleet: each identity may create exactly the endpoints its perm
     CHECK(r.count("topic") == 0);
     CHECK(r.count("error") == 1);
   }
+}
+
+TEST_CASE("control: without security the same outsider discovers the fleet, reads it and its writers match",
+          "[security]") {
+  // the outsiders' zeros above mean something only if the probe sees a fleet that does not keep it out;
+  // it joins once robot 1 is up (an outsider first would own robot 1's id: a plain fleet's weakness)
+  isolate_dds();
+  const std::string dir = make_temp_dir("picket-secure-control");
+  auto sim = start(kLoopbackConfig,
+                   {bin_path("picket-sim"), "--scenario", std::string(PICKET_SOURCE_DIR) + "/scenarios/thesis.yaml",
+                    "--clock", "lockstep", "--wait-robots", "1", "--wait-truth-readers", "1", "--duration", "3"},
+                   dir + "/sim.log");
+  auto robot = start(kLoopbackConfig, {bin_path("picket-robot"), "--id", "1"}, dir + "/robot-1.log");
+  const auto up_by = std::chrono::steady_clock::now() + 60s;
+  while (read_file(dir + "/sim.log").find("event spawned robot 1 ") == std::string::npos &&
+         std::chrono::steady_clock::now() < up_by) {
+    std::this_thread::sleep_for(20ms);
+  }
+  Probe outsider(kLoopbackConfig, {"--mode", "outsider", "--robot", "1", "--seconds", "300"}, dir + "/outsider.log");
+  REQUIRE(outsider.wait_ready(30s));
+  const auto sim_status = sim->wait(120s);
+  INFO("sim log:\n" << read_file(dir + "/sim.log"));
+  REQUIRE(sim_status.has_value());
+  const auto seen = outsider.finish();
+  CHECK(num(seen, "fleet_topics") >= 5);
+  CHECK(num(seen, "truth") > 10);
+  CHECK(num(seen, "events") > 0);
+  CHECK(num(seen, "presence") > 0);
+  CHECK(num(seen, "claims") > 10);
+  CHECK(num(seen, "sonar") > 10);
+  CHECK(num(seen, "wheels_matched") >= 1);
+  CHECK(num(seen, "presence_matched") >= 1);
 }
