@@ -1,0 +1,173 @@
+#!/usr/bin/env python3
+"""unit tests of the fault invariants (scripts/picket_fleet/invariants.py) on constructed truth records"""
+
+import json
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+
+from picket_fleet import invariants as inv  # noqa: E402
+
+
+def frame(t, robots):
+    """robots: id -> (x, y, speed, online, answered)"""
+    return {"t": t, "frame": int(t * 16), "robots": {str(k): [x, y, 0.0, v, on, a, False, 1]
+                                                      for k, (x, y, v, on, a) in robots.items()}}
+
+
+def record(lines):
+    text = "\n".join(json.dumps(x) for x in lines) + "\n"
+    return text, inv.parse_record(text)
+
+
+def offset_of(text, index):
+    return sum(len(ln.encode()) + 1 for ln in text.split("\n")[:index])
+
+
+class NoDrive(unittest.TestCase):
+    def test_stopping_within_the_watchdog_passes(self):
+        # 0.3 m/s until the fault at t=1, then 0.5 s of coasting at that speed, then still
+        lines = [frame(0.5 + 0.0625 * i, {1: (0.3 * 0.0625 * i, 0, 0.3, True, i)}) for i in range(8)]
+        x = lines[-1]["robots"]["1"][0]
+        lines += [frame(1.0 + 0.0625 * i, {1: (x + min(0.0625 * i, 0.5) * 0.3, 0, 0.3, True, 8)}) for i in range(20)]
+        text, rec = record(lines)
+        r = inv.check_no_drive(rec, offset_of(text, 8), None, 1, 0.5)
+        self.assertTrue(r["ok"], r["detail"])
+
+    def test_driving_on_fails(self):
+        lines = [frame(0.0625 * i, {1: (0.3 * 0.0625 * i, 0, 0.3, True, i)}) for i in range(48)]
+        text, rec = record(lines)
+        r = inv.check_no_drive(rec, offset_of(text, 16), None, 1, 0.5)
+        self.assertFalse(r["ok"], r["detail"])
+
+    def test_accelerating_from_rest_drives_on_its_last_command(self):
+        # at rest when killed, wheels commanded at 3 rad/s (0.29 m/s): the sim drives on for the watchdog
+        lines = []
+        for i in range(30):
+            x = 0.0 if i < 8 else 0.29 * min(0.0625 * (i - 8), 0.45)
+            fr = frame(0.0625 * i, {1: (x, 0, 0.0 if i < 9 else 0.29, True, min(i, 8))})
+            fr["robots"]["1"] += [3.0, 3.0] if i < 15 else [0.0, 0.0]
+            lines.append(fr)
+        text, rec = record(lines)
+        r = inv.check_no_drive(rec, offset_of(text, 8), None, 1, 0.5)
+        self.assertTrue(r["ok"], r["detail"])
+
+    def test_pushed_is_not_driving(self):
+        # stopped at the fault, then an intruder pushes it 0.4 m: every step in contact with "blue"
+        lines = [frame(0.0625 * i, {1: (0, 0, 0.0, True, i)}) for i in range(8)]
+        for i in range(20):
+            fr = frame(0.5 + 0.0625 * i, {1: (0.02 * i, 0, 0.3, True, 8)})
+            fr["contacts"] = [["blue", "robot_1"]]
+            lines.append(fr)
+        text, rec = record(lines)
+        r = inv.check_no_drive(rec, offset_of(text, 8), None, 1, 0.5)
+        self.assertTrue(r["ok"], r["detail"])
+        self.assertIn("pushed 0.380 m in contact with blue", r["detail"])
+        for fr in lines[8:]:
+            fr["contacts"] = []
+        text, rec = record(lines)
+        self.assertFalse(inv.check_no_drive(rec, offset_of(text, 8), None, 1, 0.5)["ok"])
+
+    def test_no_frames_is_not_applicable(self):
+        text, rec = record([frame(0, {1: (0, 0, 0, True, 0)})])
+        self.assertIsNone(inv.check_no_drive(rec, offset_of(text, 1), None, 1, 0.5)["ok"])
+
+
+class Answers(unittest.TestCase):
+    def test_answers_within_two_seconds(self):
+        lines = [frame(10 + 0.0625 * i, {2: (0, 0, 0, True, 100 + (i if i > 20 else 0))}) for i in range(40)]
+        text, rec = record(lines)
+        r = inv.check_answers_after(rec, 0, 2)
+        self.assertTrue(r["ok"], r["detail"])
+        self.assertIn("1.3", r["detail"])
+
+    def test_too_late_or_never_fails(self):
+        late = [frame(10 + 0.0625 * i, {2: (0, 0, 0, True, 100 + (i if i > 40 else 0))}) for i in range(60)]
+        self.assertFalse(inv.check_answers_after(record(late)[1], 0, 2)["ok"])
+        never = [frame(10 + 0.0625 * i, {2: (0, 0, 0, False, 100)}) for i in range(60)]
+        self.assertFalse(inv.check_answers_after(record(never)[1], 0, 2)["ok"])
+
+    def test_turning_on_the_spot_is_driving(self):
+        lines = []
+        for i in range(30):
+            fr = frame(0.0625 * i, {1: (0, 0, 0.0, True, i)})
+            fr["robots"]["1"] += [1.0 if i > 12 else 0.0, -1.0 if i > 12 else 0.0]
+            lines.append(fr)
+        r = inv.check_drives_after_restart(record(lines)[1], 0, 1)
+        self.assertTrue(r["ok"], r["detail"])
+        self.assertIn("0.81", r["detail"])
+
+    def test_drives_after_restart(self):
+        lines = [frame(0.0625 * i, {1: (0, 0, 0.2 if i > 10 else 0.0, True, i)}) for i in range(30)]
+        self.assertTrue(inv.check_drives_after_restart(record(lines)[1], 0, 1)["ok"])
+        still = [frame(0.0625 * i, {1: (0, 0, 0.0, True, i)}) for i in range(60)]
+        self.assertFalse(inv.check_drives_after_restart(record(still)[1], 0, 1)["ok"])
+
+
+class FollowedAgain(unittest.TestCase):
+    def test_takeover_within_two_seconds(self):
+        lines = [{"claim": 1, "t": 5.0, "target": "blue", "mode": "pursue"}, frame(5.0, {}),
+                 {"claim": 2, "t": 5.5, "target": "", "mode": "search"},
+                 {"claim": 2, "t": 6.2, "target": "blue", "mode": "pursue"}]
+        text, rec = record(lines)
+        r = inv.check_followed_again(rec, offset_of(text, 1), 1)
+        self.assertTrue(r["ok"], r["detail"])
+        self.assertIn("robot 2", r["detail"])
+
+    def test_nobody_takes_over(self):
+        lines = [{"claim": 1, "t": 5.0, "target": "blue", "mode": "pursue"},
+                 {"claim": 2, "t": 9.0, "target": "blue", "mode": "pursue"}]
+        text, rec = record(lines)
+        self.assertFalse(inv.check_followed_again(rec, offset_of(text, 1), 1)["ok"])
+
+    def test_following_nothing_is_not_applicable(self):
+        text, rec = record([{"claim": 1, "t": 5.0, "target": "", "mode": "search"}])
+        self.assertIsNone(inv.check_followed_again(rec, offset_of(text, 1), 1)["ok"])
+
+
+class Window(unittest.TestCase):
+    def test_a_lagging_recorder_does_not_move_the_window(self):
+        # the sim's wall clock starts at unix 1000; frames every 0.1 s; the recorder wrote frames 0-9 on
+        # time, then fell 1 s behind (frames 10-19 arrive 1 s late); the fault happened at unix 1001.5
+        lines = []
+        for i in range(30):
+            fr = frame(0.1 * i, {1: (0.1 * i, 0, 0.3, True, i)})
+            fr["wall"] = 0.1 * i
+            fr["rx"] = 1000 + 0.1 * i + (1.0 if 10 <= i < 20 else 0.0) + 0.002
+            lines.append(fr)
+        text, rec = record(lines)
+        # the fault was logged when the record stood at frame 15 (written at unix ~1002.5 - 1 late)
+        event = {"wall": 1001.5, "truth_offset": offset_of(text, 12)}
+        got = inv.window(rec, event)
+        self.assertAlmostEqual(got[0]["t"], 1.5)
+        self.assertEqual(len(got), 15)
+        # with offsets only, frames before the fault are in the window
+        self.assertEqual(inv.window(rec, offset_of(text, 12))[0]["t"], 1.2000000000000002)
+
+    def test_a_restarted_sim_has_its_own_epoch(self):
+        lines = []
+        for i in range(10):
+            fr = frame(0.1 * i, {1: (0, 0, 0, True, i)})
+            fr["wall"], fr["rx"] = 0.1 * i, 1000 + 0.1 * i
+            lines.append(fr)
+        for i in range(10):  # the new sim: started at unix 1005
+            fr = frame(0.1 * i, {1: (0, 0, 0, True, i)})
+            fr["wall"], fr["rx"] = 0.1 * i, 1005 + 0.1 * i
+            lines.append(fr)
+        text, rec = record(lines)
+        got = inv.window(rec, {"wall": 1004.0, "truth_offset": offset_of(text, 10)})
+        self.assertEqual(len(got), 10)
+        self.assertEqual(got[0]["rx"], 1005)
+
+
+class Table(unittest.TestCase):
+    def test_fail_is_bold(self):
+        rows = [{"n": 1, "t": 3.0, "fault": "partition", "targets": [1],
+                 "checks": [{"check": "c", "robot": 1, "ok": False, "detail": "d"}]}]
+        self.assertIn("**FAIL**", inv.verdict_table(rows))
+
+
+if __name__ == "__main__":
+    unittest.main()
