@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
                  "... for at most this many wall seconds");
   app.add_option("--lockstep-timeout", options.lockstep_timeout_s, "lockstep: wall seconds to wait for answers");
   app.add_flag("--no-cameras", no_cameras, "publish sonar only (no RGB-D rendering)");
+  app.add_option("--sensor-threads", options.sensor_threads,
+                 "threads rendering and ray-casting sensors (0 = one per hardware thread; results identical)");
   app.add_option("--progress-period", options.progress_period_s, "wall seconds between progress lines");
   app.add_option("--inject-latency-ms", latency_spec,
                  "fault injection: send frames this late, [ID:]MS[,...] (a bare MS means every robot)");

@@ -19,7 +19,7 @@
 #include "picket/sim/ode_handles.hpp"
 #include "picket/sim/pacing.hpp"
 #include "picket/sim/random.hpp"
-#include "picket/sim/sensors.hpp"
+#include "picket/sim/sensor_pool.hpp"
 #include "picket/sim/spawn_planner.hpp"
 #include "picket/sim/world.hpp"
 #include "robot_link.hpp"
@@ -62,6 +62,7 @@ void validate(const ServerOptions& o) {
   finite_positive(o.wait_truth_readers_timeout_s, "--wait-truth-readers-timeout");
   finite_positive(o.lockstep_timeout_s, "--lockstep-timeout");
   finite_positive(o.progress_period_s, "--progress-period");
+  if (o.sensor_threads > 64) throw std::invalid_argument("--sensor-threads must be 0..64");
   if (o.wait_robots < 0 || o.wait_robots > 10'000) throw std::invalid_argument("--wait-robots must be 0..10000");
   if (o.wait_truth_readers < 0 || o.wait_truth_readers > 1'000) {
     throw std::invalid_argument("--wait-truth-readers must be 0..1000");
@@ -74,9 +75,9 @@ struct SimServer::Impl {
         options(std::move(opt)),
         shutdown(stop),
         world(scenario),
-        sonar(world),
         cameras_on(options.cameras && scenario.camera.enabled),
         camera(world),
+        sensors(world, camera, options.sensor_threads),
         spawn_planner(scenario),
         steps_per_frame(std::max<long>(1, std::lround(scenario.sonar.period_s / scenario.physics.step_s))),
         camera_every(std::max<long>(1, std::lround(scenario.camera.period_s / scenario.sonar.period_s))),
@@ -356,47 +357,55 @@ struct SimServer::Impl {
   void send_frames(const std::vector<std::uint32_t>& ids) {
     const bool camera_frame = cameras_on && frame % static_cast<std::uint64_t>(camera_every) == 0;
     const std::int64_t t_ns = to_ns(world.time_s());
-    bool scene_ready = false;
+    std::vector<std::uint32_t> sensed;
     for (const std::uint32_t id : ids) {
       RobotLink& link = *links.at(id);
       if (!link.linked()) continue;
-      const SensorFault fault = faults.for_robot(id);
-      if (fault.drop_pct > 0.0 && drops_frame(id, fault.drop_pct)) {
+      const double drop_pct = faults.for_robot(id).drop_pct;
+      if (drop_pct > 0.0 && drops_frame(id, drop_pct)) {
         ++link.frames_dropped;
         continue;
       }
-      const picket_msg_SonarScan s = to_sonar_sample(id, frame, t_ns, sonar.scan(id), world.robot_pose(id));
-      const CameraView* view = nullptr;
-      if (camera_frame) {
-        if (!scene_ready) camera.update_scene();
-        scene_ready = true;
-        view = &camera.render(id);
-        for (const auto& v : view->intruders) {
-          if (v.pixels > 0) views.push_back({id, v.name, v.pixels, static_cast<float>(v.distance_m)});
-        }
-      }
-      if (fault.latency_ms > 0.0) {
-        DelayedFrame d;
-        d.due = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double, std::milli>(fault.latency_ms));
-        d.sonar = s;
-        d.frame = frame;
-        d.sim_time_ns = t_ns;
-        if (view != nullptr) {
-          d.has_rgbd = true;
-          d.intrinsics = to_intrinsics(camera.model());
-          d.rgb = view->frame.rgb;
-          d.depth_mm = view->frame.depth_mm;
-        }
-        link.delayed.push_back(std::move(d));
-        continue;
-      }
-      if (view != nullptr) {
-        link.rgbd.write(to_rgbd_sample(id, frame, t_ns, to_intrinsics(camera.model()), view->frame.rgb,
-                                       view->frame.depth_mm));
-      }
-      send_sonar(link, s);
+      sensed.push_back(id);
     }
+    if (sensed.empty()) return;
+    if (camera_frame) camera.update_scene();
+    // robot i is sent while robot i+1 is read (on the pool's threads)
+    sensors.sense_all(sensed, camera_frame, [&](const RobotSensing& r) { send_frame(r, t_ns); });
+  }
+
+  void send_frame(const RobotSensing& r, std::int64_t t_ns) {
+    const std::uint32_t id = r.robot_id;
+    RobotLink& link = *links.at(id);
+    const picket_msg_SonarScan s = to_sonar_sample(id, frame, t_ns, r.sonar, world.robot_pose(id));
+    const CameraView* view = r.camera;
+    if (view != nullptr) {
+      for (const auto& v : view->intruders) {
+        if (v.pixels > 0) views.push_back({id, v.name, v.pixels, static_cast<float>(v.distance_m)});
+      }
+    }
+    const double latency_ms = faults.for_robot(id).latency_ms;
+    if (latency_ms > 0.0) {
+      DelayedFrame d;
+      d.due = Clock::now() +
+              std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(latency_ms));
+      d.sonar = s;
+      d.frame = frame;
+      d.sim_time_ns = t_ns;
+      if (view != nullptr) {
+        d.has_rgbd = true;
+        d.intrinsics = to_intrinsics(camera.model());
+        d.rgb = view->frame.rgb;
+        d.depth_mm = view->frame.depth_mm;
+      }
+      link.delayed.push_back(std::move(d));
+      return;
+    }
+    if (view != nullptr) {
+      link.rgbd.write(
+          to_rgbd_sample(id, frame, t_ns, to_intrinsics(camera.model()), view->frame.rgb, view->frame.depth_mm));
+    }
+    send_sonar(link, s);
   }
 
   // the sonar goes last: robots decide on the sonar frame, so the image is already there; the clock is
@@ -706,9 +715,9 @@ struct SimServer::Impl {
   ServerOptions options;
   wire::ShutdownSignal& shutdown;
   World world;
-  SonarArray sonar;
   bool cameras_on;
   CameraRig camera;
+  SensorPool sensors;
   SpawnPlanner spawn_planner;
   long steps_per_frame;
   long camera_every;

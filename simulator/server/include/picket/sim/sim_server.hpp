@@ -29,6 +29,8 @@ struct ServerOptions {
   double lockstep_timeout_s{1.0};         // lockstep: wall time to wait for a frame's answers
   double progress_period_s{5.0};          // wall seconds between progress lines
   bool cameras{true};                     // render and publish RGB-D (scenario camera.enabled too)
+  unsigned sensor_threads{0};             // threads reading sensors (0: one per hardware thread); same bits
+
   SensorFaults faults;                    // sensor latency and frame drops injected from the start
   std::string fault_file;                 // re-read when it changes (about once a second); replaces `faults`
 };
