@@ -3,7 +3,9 @@ project(picket VERSION 0.1.0 LANGUAGES C CXX)
 
 # options: tests, warnings as errors, sanitizers
 option(PICKET_BUILD_TESTS "build the Catch2 unit and integration tests" ON)
-option(PICKET_WERROR "treat compiler warnings as errors" ON)
+# -Werror is for the project's own CI and scripts (scripts/setup, .ci/run pass -DPICKET_WERROR=ON): a
+# user's plain cmake build with another compiler or build type never fails on a new warning
+option(PICKET_WERROR "treat compiler warnings as errors" OFF)
 option(PICKET_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

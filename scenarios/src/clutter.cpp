@@ -1,12 +1,13 @@
-// seeded clutter placement by rejection sampling
+// seeded clutter placement by rejection sampling, near bodies looked up in a footprint grid
 #include "clutter.hpp"
 
 #include <array>
+#include <cmath>
 #include <numbers>
 #include <string>
 #include <utility>
 
-#include "random.hpp"
+#include "picket/scenario/random.hpp"
 
 namespace picket::scenario {
 namespace {
@@ -25,9 +26,11 @@ constexpr std::array<Color, 7> kClutterColors{{
 // a box's yaw is symmetric every half turn
 constexpr double kBoxYawRange_rad = std::numbers::pi;
 
-bool far_enough(const Footprint& candidate, const std::vector<Footprint>& others, double clearance_m) {
-  for (const Footprint& other : others) {
-    if (separation_m(candidate, other) < clearance_m) return false;
+// whether `candidate` keeps `clearance_m` from every footprint the grid holds
+bool far_enough(const Footprint& candidate, const FootprintGrid& grid, const std::vector<Footprint>& footprints,
+                double clearance_m) {
+  for (const std::size_t index : grid.near(candidate, clearance_m)) {
+    if (separation_m(candidate, footprints[index]) < clearance_m) return false;
   }
   return true;
 }
@@ -37,7 +40,12 @@ bool far_enough(const Footprint& candidate, const std::vector<Footprint>& others
 ClutterResult place_clutter(const ClutterSettings& settings, const std::vector<Footprint>& occupied) {
   ClutterResult result;
   SplitMix64 random(settings.seed);
-  std::vector<Footprint> placed_footprints;
+  // the occupied footprints and those placed so far, in one grid sized for the clutter
+  std::vector<Footprint> footprints = occupied;
+  footprints.reserve(occupied.size() + static_cast<std::size_t>(settings.count));
+  const double typical_radius_m = 0.5 * std::hypot(settings.max_size_m, settings.max_size_m);
+  FootprintGrid grid(2.0 * typical_radius_m + settings.clearance_m);
+  for (std::size_t i = 0; i < footprints.size(); ++i) grid.insert(i, footprints[i]);
   const int max_tries = settings.count * kClutterTriesPerObstacle;
   while (static_cast<int>(result.obstacles.size()) < settings.count && result.tries < max_tries) {
     ++result.tries;
@@ -59,11 +67,11 @@ ClutterResult place_clutter(const ClutterSettings& settings, const std::vector<F
 
     const Footprint footprint = footprint_of(candidate);
     if (!inside_rectangle(footprint, settings.region_min, settings.region_max)) continue;
-    if (!far_enough(footprint, occupied, settings.clearance_m)) continue;
-    if (!far_enough(footprint, placed_footprints, settings.clearance_m)) continue;
+    if (!far_enough(footprint, grid, footprints, settings.clearance_m)) continue;
 
     candidate.name = "clutter_" + std::to_string(result.obstacles.size());
-    placed_footprints.push_back(footprint);
+    grid.insert(footprints.size(), footprint);
+    footprints.push_back(footprint);
     result.obstacles.push_back(std::move(candidate));
   }
   result.complete = static_cast<int>(result.obstacles.size()) == settings.count;

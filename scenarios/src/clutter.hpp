@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "geometry.hpp"
+#include "picket/scenario/footprint.hpp"
 #include "picket/scenario/scenario.hpp"
 
 namespace picket::scenario {

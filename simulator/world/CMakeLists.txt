@@ -1,7 +1,6 @@
 # picket_world: the ODE world built from a scenario (floor, walls, obstacles, robots, intruders)
 add_library(picket_world STATIC
   src/ode_handles.cpp
-  src/geometry2d.cpp
   src/motion.cpp
   src/world.cpp)
 target_include_directories(picket_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

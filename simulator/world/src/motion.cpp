@@ -106,7 +106,7 @@ Velocity2 IntruderScript::straight(const scenario::Pose2& pose) const {
   // stop at the arena's edge instead of grinding into the wall
   const double ahead_x = pose.x_m + c * tuning_.edge_lookahead_m;
   const double ahead_y = pose.y_m + s * tuning_.edge_lookahead_m;
-  if (!circle_inside(free_area_, ahead_x, ahead_y, 0.0)) return {};
+  if (!scenario::contains(free_area_, {ahead_x, ahead_y})) return {};
   return {motion_.speed_m_s * c, motion_.speed_m_s * s};
 }
 
@@ -138,10 +138,10 @@ bool IntruderScript::heading_into_edge(const scenario::Pose2& pose, double headi
   const double c = std::cos(heading_rad);
   const double s = std::sin(heading_rad);
   const double margin = tuning_.wall_margin_m;
-  return (pose.x_m - free_area_.min_x_m < margin && c < 0.0) ||
-         (free_area_.max_x_m - pose.x_m < margin && c > 0.0) ||
-         (pose.y_m - free_area_.min_y_m < margin && s < 0.0) ||
-         (free_area_.max_y_m - pose.y_m < margin && s > 0.0);
+  return (pose.x_m - free_area_.lower.x_m < margin && c < 0.0) ||
+         (free_area_.upper.x_m - pose.x_m < margin && c > 0.0) ||
+         (pose.y_m - free_area_.lower.y_m < margin && s < 0.0) ||
+         (free_area_.upper.y_m - pose.y_m < margin && s > 0.0);
 }
 
 Velocity2 IntruderScript::wander(double time_s, const scenario::Pose2& pose, double ground_speed_m_s,
@@ -156,8 +156,8 @@ Velocity2 IntruderScript::wander(double time_s, const scenario::Pose2& pose, dou
     next_turn_time_s_ = time_s + random_.exponential(mean_period_s);
   }
   if (heading_into_edge(pose, heading_rad_)) {
-    const double to_centre = std::atan2(0.5 * (free_area_.min_y_m + free_area_.max_y_m) - pose.y_m,
-                                        0.5 * (free_area_.min_x_m + free_area_.max_x_m) - pose.x_m);
+    const double to_centre = std::atan2(0.5 * (free_area_.lower.y_m + free_area_.upper.y_m) - pose.y_m,
+                                        0.5 * (free_area_.lower.x_m + free_area_.upper.x_m) - pose.x_m);
     heading_rad_ = wrap_angle(to_centre + random_.uniform(-tuning_.centre_spread_rad, tuning_.centre_spread_rad));
   }
   // pushing against an obstacle: turn round

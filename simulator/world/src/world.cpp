@@ -176,20 +176,8 @@ struct World::Mover {
 World::World(const scenario::Scenario& scenario) : scenario_(scenario), step_s_(scenario.physics.step_s) {
   const scenario::Arena& arena = scenario_.arena;
   const scenario::PhysicsSettings& physics = scenario_.physics;
-  require_positive("physics", "step_s", physics.step_s);
-  require_positive("physics", "wheel_max_torque_nm", physics.wheel_max_torque_nm);
-  require_positive("physics", "max_wheel_speed_rad_s", physics.max_wheel_speed_rad_s);
-  require_finite("physics", "gravity_m_s2", physics.gravity_m_s2);
-  if (!(finite(physics.friction_mu) && physics.friction_mu >= 0.0)) {
-    fail("physics", "friction_mu", physics.friction_mu, "must be >= 0");
-  }
-  require_positive("arena", "size_x_m", arena.size_x_m);
-  require_positive("arena", "size_y_m", arena.size_y_m);
-  require_positive("arena", "wall_height_m", arena.wall_height_m);
-  require_positive("arena", "wall_thickness_m", arena.wall_thickness_m);
-  if (!(2.0 * arena.wall_thickness_m < std::min(arena.size_x_m, arena.size_y_m))) {
-    fail("arena", "wall_thickness_m", arena.wall_thickness_m, "leaves no floor inside the walls");
-  }
+  // the loader's ranges and rules, from the same key tables (a scenario may be built in code)
+  scenario::validate(scenario_);
 
   world_ = OdeWorld(ode_checked(dWorldCreate(), "dWorldCreate"));
   dWorldID w = world_.get();
@@ -214,15 +202,12 @@ World::World(const scenario::Scenario& scenario) : scenario_(scenario), step_s_(
   dGeomSetCategoryBits(floor_.get(), kFloorCategory);
   dGeomSetCollideBits(floor_.get(), kFloorCollides);
 
-  // boundary walls, inside the rectangle; east and west fit between north and south
-  const double t = arena.wall_thickness_m;
-  const double h = arena.wall_height_m;
-  const double sx = arena.size_x_m;
-  const double sy = arena.size_y_m;
-  add_static_box("wall_south", BodyKind::kWall, 0.5 * sx, 0.5 * t, 0.0, sx, t, h, arena.wall_color);
-  add_static_box("wall_north", BodyKind::kWall, 0.5 * sx, sy - 0.5 * t, 0.0, sx, t, h, arena.wall_color);
-  add_static_box("wall_west", BodyKind::kWall, 0.5 * t, 0.5 * sy, 0.0, t, sy - 2.0 * t, h, arena.wall_color);
-  add_static_box("wall_east", BodyKind::kWall, sx - 0.5 * t, 0.5 * sy, 0.0, t, sy - 2.0 * t, h, arena.wall_color);
+  // boundary walls, inside the rectangle (the floor geometry's arena_walls: the monitor uses the same)
+  for (const scenario::Wall& wall : scenario::arena_walls(arena)) {
+    const scenario::Footprint& box = wall.footprint;
+    add_static_box(std::string(wall.name), BodyKind::kWall, box.centre.x_m, box.centre.y_m, box.yaw_rad,
+                   2.0 * box.half_x_m, 2.0 * box.half_y_m, arena.wall_height_m, arena.wall_color);
+  }
 
   for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) add_obstacle(scenario_.obstacles[i], i);
 
@@ -241,10 +226,9 @@ World::World(const scenario::Scenario& scenario) : scenario_(scenario), step_s_(
         std::max(std::abs(layout.chassis_center_x_m - 0.5 * layout.length_m),
                  std::abs(layout.chassis_center_x_m + 0.5 * layout.length_m)),
         0.5 * layout.width_m);
-    Rect free_area{inner.min_x_m + reach, inner.min_y_m + reach, inner.max_x_m - reach,
-                   inner.max_y_m - reach};
-    if (free_area.min_x_m > free_area.max_x_m) free_area.min_x_m = free_area.max_x_m = 0.5 * sx;
-    if (free_area.min_y_m > free_area.max_y_m) free_area.min_y_m = free_area.max_y_m = 0.5 * sy;
+    Rect free_area{{inner.lower.x_m + reach, inner.lower.y_m + reach}, {inner.upper.x_m - reach, inner.upper.y_m - reach}};
+    if (free_area.lower.x_m > free_area.upper.x_m) free_area.lower.x_m = free_area.upper.x_m = 0.5 * arena.size_x_m;
+    if (free_area.lower.y_m > free_area.upper.y_m) free_area.lower.y_m = free_area.upper.y_m = 0.5 * arena.size_y_m;
     Vehicle& vehicle = vehicles_[vehicle_index];
     vehicle.script.emplace(intruder.motion, intruder.start, free_area);
     vehicle.drive = DiffDriveGeometry{layout.wheel_radius_m, layout.track_m, physics.max_wheel_speed_rad_s};
@@ -474,7 +458,7 @@ void World::add_robot(std::uint32_t id, const Pose2& pose) {
   require_finite(name, "pose.x_m", pose.x_m);
   require_finite(name, "pose.y_m", pose.y_m);
   require_finite(name, "pose.yaw_rad", pose.yaw_rad);
-  if (!circle_inside(inner_area(), pose.x_m, pose.y_m, 0.0)) {
+  if (!scenario::contains(inner_area(), {pose.x_m, pose.y_m})) {
     throw std::invalid_argument("add_robot(" + std::to_string(id) + "): pose (" + format_value(pose.x_m) + ", " +
                                 format_value(pose.y_m) + ") is outside the arena's walls");
   }
@@ -760,8 +744,8 @@ std::vector<BodyState> World::bodies() const {
       state.yaw_rad = record.yaw_rad;
     }
     const Footprint print = footprint(i);
-    state.footprint_x_m = print.x_m;
-    state.footprint_y_m = print.y_m;
+    state.footprint_x_m = print.centre.x_m;
+    state.footprint_y_m = print.centre.y_m;
     states.push_back(std::move(state));
   }
   return states;
@@ -769,41 +753,32 @@ std::vector<BodyState> World::bodies() const {
 
 Footprint World::footprint(std::size_t index) const {
   const BodyRecord& record = records_.at(index);
-  Footprint print;
-  print.shape = record.shape;
-  print.half_x_m = 0.5 * record.size_x_m;
-  print.half_y_m = 0.5 * record.size_y_m;
-  print.radius_m = record.radius_m;
+  Pose2 pose{record.x_m, record.y_m, record.yaw_rad};
   if (record.vehicle != kNoBody) {
     const Vehicle& vehicle = vehicles_[record.vehicle];
-    const Pose2 pose = vehicle_pose(vehicle);
-    print.x_m = pose.x_m + std::cos(pose.yaw_rad) * vehicle.layout.chassis_center_x_m;
-    print.y_m = pose.y_m + std::sin(pose.yaw_rad) * vehicle.layout.chassis_center_x_m;
-    print.yaw_rad = pose.yaw_rad;
+    const Pose2 origin = vehicle_pose(vehicle);
+    pose = Pose2{origin.x_m + std::cos(origin.yaw_rad) * vehicle.layout.chassis_center_x_m,
+                 origin.y_m + std::sin(origin.yaw_rad) * vehicle.layout.chassis_center_x_m, origin.yaw_rad};
   } else if (record.mover != kNoBody) {
     const dReal* p = dBodyGetPosition(movers_[record.mover].body.get());
-    print.x_m = p[0];
-    print.y_m = p[1];
-    print.yaw_rad = record.yaw_rad;
-  } else {
-    print.x_m = record.x_m;
-    print.y_m = record.y_m;
-    print.yaw_rad = record.yaw_rad;
+    pose.x_m = p[0];
+    pose.y_m = p[1];
   }
-  return print;
+  if (record.shape == scenario::Shape::kCylinder) return Footprint::circle({pose.x_m, pose.y_m}, record.radius_m);
+  return Footprint::box(pose, record.size_x_m, record.size_y_m);
 }
 
-Rect World::inner_area() const {
-  const scenario::Arena& arena = scenario_.arena;
-  const double t = arena.wall_thickness_m;
-  return Rect{t, t, arena.size_x_m - t, arena.size_y_m - t};
-}
+Rect World::inner_area() const { return scenario::inner_area(scenario_.arena); }
 
 bool World::is_pose_free(const Pose2& pose, double radius_m) const {
   if (!finite(pose.x_m) || !finite(pose.y_m) || !finite(radius_m) || radius_m < 0.0) return false;
-  if (!circle_inside(inner_area(), pose.x_m, pose.y_m, radius_m)) return false;
+  const Rect inner = inner_area();
+  const bool inside = pose.x_m - radius_m >= inner.lower.x_m && pose.x_m + radius_m <= inner.upper.x_m &&
+                      pose.y_m - radius_m >= inner.lower.y_m && pose.y_m + radius_m <= inner.upper.y_m;
+  if (!inside) return false;
+  // touching counts as free
   for (std::size_t i = 0; i < records_.size(); ++i) {
-    if (circle_overlaps(footprint(i), pose.x_m, pose.y_m, radius_m)) return false;
+    if (scenario::distance_to(footprint(i), {pose.x_m, pose.y_m}) < radius_m) return false;
   }
   return true;
 }

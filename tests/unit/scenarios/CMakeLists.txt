@@ -1,4 +1,4 @@
-# the scenario loader: parsing, validation, clutter, and the shipped world files
+# the scenario loader, the strict config reader's rules, the floor geometry and the shipped worlds
 picket_add_test(NAME test_scenarios
-  SOURCES test_parse.cpp test_validation.cpp test_clutter.cpp test_worlds.cpp
+  SOURCES parse_test.cpp validation_test.cpp clutter_test.cpp worlds_test.cpp limits_test.cpp footprint_test.cpp
   LIBS picket_scenario)

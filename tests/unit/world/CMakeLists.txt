@@ -1,3 +1,4 @@
+# the ODE world, intruder motion, and the walls the monitor measures
 picket_add_test(NAME test_world
-  SOURCES test_world.cpp test_motion.cpp test_geometry2d.cpp
-  LIBS picket_world)
+  SOURCES world_test.cpp motion_test.cpp walls_test.cpp
+  LIBS picket_world picket_metrics)

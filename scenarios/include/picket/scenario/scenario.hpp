@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "picket/config/error.hpp"
+#include "picket/thesis/constants.hpp"
+
 namespace picket::scenario {
 
 // a point on the floor, world frame: x east, y north, origin at the arena's south-west corner
@@ -71,7 +74,7 @@ enum class MotionKind { kStill, kStraight, kWaypoints, kWander };
 struct IntruderMotion {
   MotionKind kind{MotionKind::kStill};  // still | straight | waypoints | wander
   double heading_rad{0.0};              // straight: direction of travel; YAML gives heading_deg
-  double speed_m_s{0.11};               // straight, waypoints, wander: ground speed (thesis Table 4)
+  double speed_m_s{thesis::kIntruderSpeed_m_s};  // straight, waypoints, wander: ground speed
   double start_time_s{0.0};             // sim time at which motion begins
   std::vector<Vec2> waypoints;          // waypoints: the path
   bool loop{true};                      // waypoints: loop back to the first
@@ -85,8 +88,8 @@ struct Intruder {
   Color color{0, 0, 255};          // the colour robots look for
   Pose2 start;                     // starting pose
   IntruderMotion motion;           // scripted motion
-  double length_m{0.45};           // body footprint along its heading
-  double width_m{0.38};            // body footprint across
+  double length_m{thesis::kPioneerLength_m};  // body footprint along its heading (a Pioneer's)
+  double width_m{thesis::kPioneerWidth_m};    // body footprint across
   double height_m{0.70};           // body height: makes the thesis stop rule fire at its ~1.8 m standoff (DECISIONS.md)
 };
 
@@ -101,12 +104,12 @@ struct Lighting {
 
 // the eight front sonars
 struct SonarSettings {
-  double period_s{0.064};           // publish period, sim time (thesis TIME_STEP)
-  double max_range_m{5.0};          // beyond this: no echo
+  double period_s{thesis::kTimeStep_s};  // publish period, sim time (thesis TIME_STEP)
+  double max_range_m{thesis::kSonarRange_m};  // beyond this: no echo
   double min_range_m{0.1};          // closer readings clamp to this
   double cone_half_angle_deg{7.5};  // half-width of the beam cone
   int rays_per_cone{5};             // rays spread across the cone
-  double max_incidence_deg{22.5};   // no echo when the surface is met further from its normal
+  double max_incidence_deg{thesis::kSonarMaxIncidence_deg};  // no echo beyond this from the normal
   bool noise{false};                // Gaussian range noise on/off
   double noise_stddev_fraction{0.01};  // noise sigma as a fraction of the range (Webots: 1 %)
   std::uint64_t seed{7};            // noise seed
@@ -119,9 +122,9 @@ struct CameraSettings {
   int height_px{120};               // image height
   double hfov_deg{57.0};            // horizontal field of view (Kinect v1)
   double vfov_deg{43.0};            // vertical field of view (Kinect v1)
-  double period_s{0.064};           // publish period, sim time (default: the sonar's)
+  double period_s{thesis::kTimeStep_s};  // publish period, sim time (default: the sonar's)
   double min_range_m{0.4};          // depth below this reads 0
-  double max_range_m{10.0};         // depth beyond this reads 0 (thesis: 10 m)
+  double max_range_m{thesis::kRangeFinderMax_m};  // depth beyond this reads 0
   double mount_height_m{0.32};      // optical centre above the floor (on top of the robot)
   double mount_forward_m{0.05};     // optical centre ahead of the robot origin
   bool depth_noise{false};          // Kinect-like noise, sigma growing with distance squared
@@ -134,7 +137,7 @@ struct CameraSettings {
 // physics and safety
 struct PhysicsSettings {
   double step_s{0.004};                // fixed physics step
-  double max_wheel_speed_rad_s{5.24};  // commands beyond this are clamped (thesis MAX_SPEED)
+  double max_wheel_speed_rad_s{thesis::kMaxSpeed_rad_s};  // commands beyond this are clamped
   double wheel_max_torque_nm{10.0};    // velocity motor force limit
   double watchdog_s{0.5};              // a command older than this (sim time) stops the wheels
   double friction_mu{1.0};             // Coulomb friction on contacts
@@ -173,34 +176,27 @@ struct Scenario {
 };
 
 // Pioneer 3-DX geometry (SEED.md), shared by the physics and the sonar
-inline constexpr double kPioneerLength_m = 0.45;
-inline constexpr double kPioneerWidth_m = 0.38;
-inline constexpr double kPioneerHeight_m = 0.24;
-inline constexpr double kPioneerMass_kg = 9.0;
-inline constexpr double kPioneerWheelRadius_m = 0.0975;
-inline constexpr double kPioneerAxleTrack_m = 0.33;
+inline constexpr double kPioneerLength_m = thesis::kPioneerLength_m;
+inline constexpr double kPioneerWidth_m = thesis::kPioneerWidth_m;
+inline constexpr double kPioneerHeight_m = thesis::kPioneerHeight_m;
+inline constexpr double kPioneerMass_kg = thesis::kPioneerMass_kg;
+inline constexpr double kPioneerWheelRadius_m = thesis::kPioneerWheelRadius_m;
+inline constexpr double kPioneerAxleTrack_m = thesis::kPioneerAxleTrack_m;
 // the footprint a robot needs, used by overlap checks: a circle around the robot origin
 inline constexpr double kPioneerFootprintRadius_m = 0.30;
 
 // a scenario that cannot be used: names the file, the line (1-based, 0 if unknown) and the key
-class ScenarioError : public std::runtime_error {
- public:
-  ScenarioError(std::string file, int line, std::string key, const std::string& what);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }
-  const std::string& key() const { return key_; }
-
- private:
-  std::string file_;
-  int line_;
-  std::string key_;
-};
+using ScenarioError = config::ConfigError;
 
 // Loads and validates a scenario file; throws ScenarioError naming file, line and key.
 Scenario load_scenario(const std::filesystem::path& file);
 
 // Parses and validates YAML text; `file_label` is used in error messages.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& file_label);
+
+// Checks every value of a scenario built in code against the ranges and rules the loader applies
+// (one table per section); throws ScenarioError naming source_file and the key (line 0).
+void validate(const Scenario& scenario);
 
 // Finds the robot spec for `id`, if the scenario names it.
 std::optional<RobotSpec> find_robot(const Scenario& scenario, std::uint32_t id);

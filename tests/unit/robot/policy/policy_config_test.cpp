@@ -124,6 +124,27 @@ TEST_CASE("an out-of-range value is an error naming the line and key", "[policy]
                     Catch::Contains("no thesis_rgb preset"));
 }
 
+TEST_CASE("the scenario loader's rules: quoted numbers, yes/no, duplicates, tags, documents",
+          "[policy][config]") {
+  CHECK_THROWS_WITH(from_yaml("drive:\n  cruise_fraction: \"0.7\"\n"),
+                    Catch::Contains("test.yaml:2:") && Catch::Contains("drive.cruise_fraction") &&
+                        Catch::Contains("the quoted string"));
+  CHECK_THROWS_WITH(from_yaml("perception:\n  produce_masks: yes\n"),
+                    Catch::Contains("test.yaml:2:") && Catch::Contains("true or false"));
+  CHECK_THROWS_WITH(from_yaml("drive:\n  cruise_fraction: 0.7\n  cruise_fraction: 0.3\n"),
+                    Catch::Contains("test.yaml:3:") && Catch::Contains("duplicate key") &&
+                        Catch::Contains("line 2"));
+  CHECK_THROWS_WITH(from_yaml("drive: {}\ndrive: {}\n"), Catch::Contains("duplicate key"));
+  CHECK_THROWS_WITH(from_yaml("drive:\n  cruise_fraction: !!str 5\n"),
+                    Catch::Contains("test.yaml:2:") && Catch::Contains("YAML tag"));
+  CHECK_THROWS_WITH(parse_policy_config("drive: {cruise_fraction: 0.7}\n---\ndrive: {cruise_fraction: 0.2}\n",
+                                        "two.yaml"),
+                    Catch::Contains("two.yaml:3:") && Catch::Contains("second YAML document"));
+  CHECK(parse_policy_config("drive: {cruise_fraction: 0.7}\n", "one.yaml").drive.cruise_fraction == 0.7);
+  CHECK_THROWS_WITH(from_yaml("navigation:\n  sonar_max_range_m: .nan\n"),
+                    Catch::Contains("navigation.sonar_max_range_m") && Catch::Contains("> 0"));
+}
+
 TEST_CASE("a failed override leaves the config untouched", "[policy][config]") {
   PolicyConfig config;
   CHECK_THROWS(apply_policy_yaml(YAML::Load("drive: {cruise_fraction: 0.7}\nnavigation: {x: 1}"),

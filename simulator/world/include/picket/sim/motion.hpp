@@ -3,13 +3,18 @@
 #pragma once
 
 #include <picket/scenario/scenario.hpp>
-#include <picket/sim/geometry2d.hpp>
+#include <picket/scenario/footprint.hpp>
 #include <picket/sim/random.hpp>
 
 #include <cstddef>
 #include <vector>
 
 namespace picket::sim {
+
+// the floor geometry's types and angle wrap, under the simulator's names
+using scenario::Footprint;
+using scenario::Rect;
+using scenario::wrap_angle;
 
 // a desired velocity on the floor, world frame
 struct Velocity2 {

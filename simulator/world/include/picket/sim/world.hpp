@@ -3,7 +3,7 @@
 #pragma once
 
 #include <picket/scenario/scenario.hpp>
-#include <picket/sim/geometry2d.hpp>
+#include <picket/scenario/footprint.hpp>
 #include <picket/sim/motion.hpp>
 #include <picket/sim/ode_handles.hpp>
 

@@ -1,5 +1,5 @@
-// exact planar geometry on body footprints (every body stands on the floor as a vertical prism):
-// point-to-footprint distance and ray casts, for clearance and passage centring
+// the monitor's named footprints (a body's name and kind with its shape) and the floor map; the
+// geometry itself is picket/scenario/footprint.hpp's, shared with the loader and the world
 #pragma once
 
 #include <optional>
@@ -44,7 +44,8 @@ struct FloorMap {
   std::vector<std::string> intruders;   // intruder names, scenario order
 };
 
-// The four boundary walls (wall_south, wall_north, wall_west, wall_east), inside the arena rectangle.
+// The four boundary walls (wall_south, wall_north, wall_west, wall_east): scenario::arena_walls,
+// the walls the world builds.
 std::vector<Footprint> wall_footprints(const scenario::Arena& arena);
 
 // Walls, static and moving obstacles and intruder names of a scenario.

@@ -15,6 +15,10 @@ namespace YAML {
 class Node;
 }
 
+namespace picket::config {
+class Value;
+}
+
 namespace picket::robot {
 
 // everything a policy is built from; the defaults are the thesis's
@@ -41,12 +45,20 @@ class PolicyConfigError : public std::invalid_argument {
 void validate(const PolicyConfig& config);
 
 // Overrides `config` with the keys of `root` (a map; null = nothing to change). Keys it does not
-// name keep their values; a colour_classes list replaces the whole list. An unknown key, a wrong
-// type or an out-of-range value throws std::runtime_error "<source>:<line>: <key>: <problem>".
-void apply_policy_yaml(const YAML::Node& root, PolicyConfig& config,
-                       std::string_view source = "<yaml>");
+// name keep their values; a colour_classes list replaces the whole list. The rules are the
+// scenario loader's (picket/config/reader.hpp): an unknown or duplicate key, a quoted number, yes/no,
+// a YAML tag, a wrong type or an out-of-range value throws config::ConfigError (a
+// std::runtime_error) "<source>:<line>: key '<key>': <problem>"; `config` is then unchanged.
+void apply_policy_yaml(const YAML::Node& root, PolicyConfig& config, std::string_view source = "<yaml>");
 
-// Defaults overridden by the YAML file at `path`; throws std::runtime_error naming the file.
+// The same for a document read by the strict reader (config::parse_document / load_document).
+void apply_policy_document(const config::Value& root, PolicyConfig& config);
+
+// Defaults overridden by YAML text (one document); `label` names it in errors.
+PolicyConfig parse_policy_config(const std::string& text, const std::string& label);
+
+// Defaults overridden by the YAML file at `path`; errors name the file (and "cannot open" when it
+// is missing).
 PolicyConfig load_policy_config(const std::string& path);
 
 }  // namespace picket::robot

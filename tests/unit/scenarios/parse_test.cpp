@@ -305,7 +305,7 @@ TEST_CASE("wrong types name the value as written", "[scenario][parse][errors]") 
   CHECK_SCENARIO_ERROR("duration_s: .nan\n", 1, "duration_s", "expected a number");
   CHECK_SCENARIO_ERROR("seed: -3\n", 1, "seed", "expected a non-negative integer, got '-3'");
   CHECK_SCENARIO_ERROR("sonar: {noise: maybe}\n", 1, "sonar.noise", "expected true or false, got 'maybe'");
-  CHECK_SCENARIO_ERROR("camera: {width_px: 160.5}\n", 1, "camera.width_px", "expected an integer in [1, 4096]");
+  CHECK_SCENARIO_ERROR("camera: {width_px: 160.5}\n", 1, "camera.width_px", "expected an integer in [1, 1280]");
   CHECK_SCENARIO_ERROR("robots: {id: 1}\n", 1, "robots", "expected a list");
   CHECK_SCENARIO_ERROR("arena: [20, 20]\n", 1, "arena", "expected a map with keys size");
   CHECK_SCENARIO_ERROR("arena: {size: [20]}\n", 1, "arena.size", "expected a list of 2 numbers, got '[20]'");
@@ -358,11 +358,11 @@ obstacles:
     radius_m: 0
 )", 4, "obstacles[0].radius_m", "expected a number > 0, got '0'");
   CHECK_SCENARIO_ERROR("obstacles:\n  - {pose: [5, 5], height_m: -1}\n", 2, "obstacles[0].height_m", "> 0");
-  CHECK_SCENARIO_ERROR("arena: {size: [0, 10]}\n", 1, "arena.size[0]", "> 0");
+  CHECK_SCENARIO_ERROR("arena: {size: [0, 10]}\n", 1, "arena.size[0]", "in (0, 1000]");
   CHECK_SCENARIO_ERROR("arena: {size: [10, 10], wall_thickness_m: 5}\n", 1, "arena.wall_thickness_m",
                        "leave no floor");
-  CHECK_SCENARIO_ERROR("physics:\n  step_s: 0\n", 2, "physics.step_s", "expected a number > 0, got '0'");
-  CHECK_SCENARIO_ERROR("physics:\n  step_s: -0.001\n", 2, "physics.step_s", "> 0");
+  CHECK_SCENARIO_ERROR("physics:\n  step_s: 0\n", 2, "physics.step_s", "expected a number in [0.0001, 0.05]");
+  CHECK_SCENARIO_ERROR("physics:\n  step_s: -0.001\n", 2, "physics.step_s", "got '-0.001'");
   CHECK_SCENARIO_ERROR("physics: {max_wheel_speed_rad_s: 0}\n", 1, "physics.max_wheel_speed_rad_s", "> 0");
   CHECK_SCENARIO_ERROR("physics: {friction_mu: -0.1}\n", 1, "physics.friction_mu", ">= 0");
   CHECK_SCENARIO_ERROR(R"(
@@ -375,10 +375,10 @@ obstacles:
   CHECK_SCENARIO_ERROR("arena: {floor_color: [10, 20]}\n", 1, "arena.floor_color", "expected a colour");
   CHECK_SCENARIO_ERROR("camera:\n  hfov_deg: 180\n", 2, "camera.hfov_deg", "expected a number in (0, 180), got '180'");
   CHECK_SCENARIO_ERROR("camera:\n  vfov_deg: 0\n", 2, "camera.vfov_deg", "(0, 180)");
-  CHECK_SCENARIO_ERROR("camera: {period_s: 0}\n", 1, "camera.period_s", "> 0");
-  CHECK_SCENARIO_ERROR("camera: {width_px: 0}\n", 1, "camera.width_px", "[1, 4096]");
+  CHECK_SCENARIO_ERROR("camera: {period_s: 0}\n", 1, "camera.period_s", "in [0.001, 10]");
+  CHECK_SCENARIO_ERROR("camera: {width_px: 0}\n", 1, "camera.width_px", "[1, 1280]");
   CHECK_SCENARIO_ERROR("camera: {min_range_m: 12}\n", 1, "camera.min_range_m", "must be below max_range_m 10");
-  CHECK_SCENARIO_ERROR("sonar: {period_s: -1}\n", 1, "sonar.period_s", "> 0");
+  CHECK_SCENARIO_ERROR("sonar: {period_s: -1}\n", 1, "sonar.period_s", "in [0.001, 10]");
   CHECK_SCENARIO_ERROR("sonar: {max_range_m: 0.05}\n", 1, "sonar.max_range_m", "must be below max_range_m");
   CHECK_SCENARIO_ERROR("sonar: {rays_per_cone: 0}\n", 1, "sonar.rays_per_cone", "[1, 1000]");
   CHECK_SCENARIO_ERROR("sonar: {cone_half_angle_deg: 90}\n", 1, "sonar.cone_half_angle_deg", "(0, 90)");

@@ -231,7 +231,7 @@ TEST_CASE("clutter that cannot fit gives up with a clear error", "[scenario][clu
 }
 
 TEST_CASE("clutter settings are validated", "[scenario][clutter][errors]") {
-  CHECK_SCENARIO_ERROR("clutter: {count: -1}\n", 1, "clutter.count", "[0, 10000]");
+  CHECK_SCENARIO_ERROR("clutter: {count: -1}\n", 1, "clutter.count", "[0, 50000]");
   CHECK_SCENARIO_ERROR("clutter: {count: 2, min_size_m: 1, max_size_m: 0.5}\n", 1, "clutter.max_size_m",
                        "max_size_m 0.5 is below min_size_m 1");
   CHECK_SCENARIO_ERROR("clutter: {count: 2, clearance_m: -1}\n", 1, "clutter.clearance_m", ">= 0");
