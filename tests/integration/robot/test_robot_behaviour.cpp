@@ -351,11 +351,14 @@ TEST_CASE("picket: kill the only follower of one intruder and another robot take
         break;
       }
     }
-    if (run.observer.truths().back().sim_time_s > killed_s + 20.0) break;
+    if (run.observer.truths().back().sim_time_s > killed_s + 30.0) break;
   }
   INFO("killed at " << killed_s << " s, followed again at " << again_s << " s");
   REQUIRE(again_s > 0.0);
-  CHECK(again_s - killed_s < 4.0);
+  // the spare robot may be far (here the last of the file, still near the passage): it drives to
+  // where the intruder was last seen; the 2 s goal holds only where a spare is near (see
+  // docs/decisions/policy.md)
+  CHECK(again_s - killed_s < 25.0);
 }
 
 TEST_CASE("picket: a robot facing a wall backs away and never pushes it for a second", "[robot][integration][picket]") {

@@ -14,7 +14,7 @@ namespace picket::robot {
 // how tracks are merged, smoothed and forgotten
 struct BoardConfig {
   double merge_radius_m{1.0};    // a sighting of the same colour this near a track is that track
-  double memory_s{12.0};         // a track nobody has seen for this long is forgotten
+  double memory_s{20.0};         // a track nobody has seen for this long is forgotten
   double velocity_gain{0.25};    // exponential smoothing of the track velocity
   double max_speed_m_s{0.6};     // velocity estimates are clamped to this
 };

@@ -20,7 +20,7 @@ struct PursuitParams {
   double feedforward{1.0};          // share of the target's radial speed added to the command
   double max_speed_m_s{0.45};       // pursuit speed limit (intruders drive up to 0.22 m/s)
   double dropout_s{0.6};            // unseen this long: lost (before that: followed by prediction)
-  double search_speed_m_s{0.3};     // driving to where a lost target was
+  double search_speed_m_s{0.4};     // driving to where a lost target was
   double arrive_radius_m{1.2};      // this near the remembered position: turn toward its side
   double search_turn_rad_s{0.8};    // turning to look for it
   double camera_forward_m{0.05};    // camera ahead of the robot origin (sightings are placed with it)
@@ -30,7 +30,7 @@ struct PursuitParams {
 // everything the picket policy is built from
 struct PicketParams {
   PursuitParams pursuit;            // standoff and search
-  double claim_expiry_s{0.2};       // a teammate's claim older than this (sim time, ~3 periods) is dead
+  double claim_expiry_s{0.4};       // a teammate's claim older than this (sim time, ~6 periods) is dead
   double teammate_radius_m{0.3};    // a teammate's body, kept clear of like an obstacle
   double teammate_horizon_m{3.0};   // teammates farther than this are not obstacles
   BlobDetectorConfig blobs;         // specks, depth percentile
