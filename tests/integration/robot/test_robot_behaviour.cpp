@@ -382,3 +382,31 @@ TEST_CASE("picket: a robot facing a wall backs away and never pushes it for a se
   // it turned away and drove off: it is well clear of the wall (x < 4.8) at some point
   CHECK(min_x < 4.8);
 }
+
+TEST_CASE("picket-robot refuses absurd command-line values with exit 2 and says why", "[robot][integration]") {
+  isolate_dds();
+  const std::string dir = make_temp_dir("picket-robot-cli");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"--id", "0"}, "--id"},
+      {{"--id", "-3"}, "--id"},
+      {{"--id", "4294967296"}, "--id"},
+      {{"--id", "1", "--frame-timeout", "nan"}, "--frame-timeout"},
+      {{"--id", "1", "--frame-timeout", "-1"}, "--frame-timeout"},
+      {{"--id", "1", "--frame-timeout", "inf"}, "--frame-timeout"},
+      {{"--id", "1", "--stale-limit", "0"}, "--stale-limit"},
+      {{"--id", "1", "--policy", "nope"}, "--policy"},
+      {{"--id", "1", "--pose", "nan,1,0"}, "--pose"},
+      {{"--id", "1", "--pose", "1,2"}, "--pose"},
+      {{"--id", "1", "--config", "/nonexistent/robot.yaml"}, "--config"},
+  };
+  int k = 0;
+  for (const auto& [args, key] : cases) {
+    std::vector<std::string> argv{bin_path("picket-robot")};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const std::string log = dir + "/case" + std::to_string(k++) + ".log";
+    ChildProcess robot(argv, log);
+    INFO(args.back() << " -> " << read_file(log));
+    CHECK(robot.wait(10s) == 2);
+    CHECK_THAT(read_file(log), Catch::Contains(key));
+  }
+}
