@@ -178,19 +178,22 @@ def check_answers_after(record, heal, rid, within_s=ANSWER_WITHIN_S, what="answe
             "detail": f"answered again {dt:.2f} s after" if dt is not None else "never answered again"}
 
 
-def first_drive_after(frames, rid, min_speed=0.02):
-    """sim seconds from the first frame until the robot drives: the sim applies its wheel commands
-    (turning on the spot counts), or, in records without wheel speeds, it moves"""
+def first_drive_after(frames, rid):
+    """sim seconds from the first frame until the robot drives again: online, answering (its count grows)
+    and its commands applied (the sim's watchdog not holding it); a robot that then stops on purpose
+    (at a standoff) still drives under its own brain"""
     t0 = None
+    prev = None
     for fr in frames:
         if t0 is None or fr["t"] < t0:
             t0 = fr["t"]
+            prev = None
         row = fr["robots"].get(str(rid))
-        if not row or not row[4]:
+        if not row:
             continue
-        on = wheels_on(row)
-        if on or (on is None and row[3] is not None and row[3] >= min_speed):
+        if row[4] and not row[6] and prev is not None and row[5] > prev:
             return fr["t"] - t0
+        prev = row[5]
     return None
 
 

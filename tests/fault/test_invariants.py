@@ -89,21 +89,23 @@ class Answers(unittest.TestCase):
         never = [frame(10 + 0.0625 * i, {2: (0, 0, 0, False, 100)}) for i in range(60)]
         self.assertFalse(inv.check_answers_after(record(never)[1], 0, 2)["ok"])
 
-    def test_turning_on_the_spot_is_driving(self):
-        lines = []
-        for i in range(30):
-            fr = frame(0.0625 * i, {1: (0, 0, 0.0, True, i)})
-            fr["robots"]["1"] += [1.0 if i > 12 else 0.0, -1.0 if i > 12 else 0.0]
-            lines.append(fr)
+    def test_held_by_the_watchdog_is_not_driving(self):
+        # answering from frame 0, but the sim's watchdog holds it until frame 13 (0.81 s)
+        lines = [frame(0.0625 * i, {1: (0, 0, 0.0, True, i)}) for i in range(30)]
+        for i, fr in enumerate(lines):
+            fr["robots"]["1"][6] = i < 13
         r = inv.check_drives_after_restart(record(lines)[1], 0, 1)
         self.assertTrue(r["ok"], r["detail"])
         self.assertIn("0.81", r["detail"])
+        for fr in lines:
+            fr["robots"]["1"][6] = True
+        self.assertFalse(inv.check_drives_after_restart(record(lines)[1], 0, 1)["ok"])
 
     def test_drives_after_restart(self):
-        lines = [frame(0.0625 * i, {1: (0, 0, 0.2 if i > 10 else 0.0, True, i)}) for i in range(30)]
+        lines = [frame(0.0625 * i, {1: (0, 0, 0.2, True, max(0, i - 10))}) for i in range(30)]
         self.assertTrue(inv.check_drives_after_restart(record(lines)[1], 0, 1)["ok"])
-        still = [frame(0.0625 * i, {1: (0, 0, 0.0, True, i)}) for i in range(60)]
-        self.assertFalse(inv.check_drives_after_restart(record(still)[1], 0, 1)["ok"])
+        late = [frame(0.0625 * i, {1: (0, 0, 0.0, True, max(0, i - 40))}) for i in range(60)]
+        self.assertFalse(inv.check_drives_after_restart(record(late)[1], 0, 1)["ok"])
 
 
 class FollowedAgain(unittest.TestCase):
