@@ -75,6 +75,14 @@ def check_pose_in_area(pose_text, area):
                         f"[{area[0]:g}, {area[2]:g}] x [{area[1]:g}, {area[3]:g}]")
 
 
+def check_dds_domain(text):
+    """PICKET_DDS_DOMAIN as every process reads it (idl/src/participant.cpp): empty, or 0..232"""
+    if text in (None, ""):
+        return
+    if not text.isdigit() or int(text) > 232:
+        raise UserError(f"PICKET_DDS_DOMAIN='{text}': expected an integer 0..232")
+
+
 def probe(args, timeout_s=60):
     """runs picket-probe ARGS; its one JSON answer (a crash is an answer too)"""
     try:

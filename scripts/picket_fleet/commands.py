@@ -89,6 +89,7 @@ def cmd_up(args, quiet=False):
     checks.check_duration(args.duration)
     rtf = checks.check_rtf(args.rtf)
     checks.check_robot_count(args.robots)
+    checks.check_dds_domain(os.environ.get("PICKET_DDS_DOMAIN"))
     if args.netns:
         netns.require_root()
     scenario = find_scenario(args.scenario)

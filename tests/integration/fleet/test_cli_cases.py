@@ -5,7 +5,6 @@ a tag in use refused, down twice, a sim restart seen by status and the truth rec
 
 import os
 import re
-import stat
 import sys
 import tempfile
 import time
@@ -46,6 +45,8 @@ class Refusals(unittest.TestCase):
         self.refused(["up", "--rtf", "0"], r"--rtf 0")
         self.refused(["up", "--robots", "1000"], r"--robots 1000: expected 0\.\.64")
         self.refused(["up", "--robots", "-1"], r"--robots -1")
+        rc, out = self.cli("up", env={"PICKET_DDS_DOMAIN": "999"})
+        one_line_error(self, rc, out, r"PICKET_DDS_DOMAIN='999': expected an integer 0\.\.232")
 
     def test_robots_that_do_not_fit(self):
         # corridor.yaml: one robot pose and one spawn point
@@ -98,21 +99,18 @@ class Fleets(unittest.TestCase):
         self.cli.cleanup()
 
     def test_a_fleet_that_cannot_start_is_stopped_with_the_reason(self):
-        # a robot binary that dies at start-up (a bin folder with the real sim, monitor and probe)
+        # a robot binary that dies at start-up, with its reason in its log (a bin folder with the real sim,
+        # monitor and probe)
         fake = tempfile.mkdtemp(prefix="picket-fakebin-")
         os.makedirs(os.path.join(fake, "bin"))
         for b in ("picket-sim", "picket-monitor", "picket-probe"):
             os.symlink(os.path.join(BUILD, "bin", b), os.path.join(fake, "bin", b))
-        robot = os.path.join(fake, "bin", "picket-robot")
-        with open(robot, "w") as f:
-            # named picket-robot in /proc (exec -a), as the real one would be
-            f.write("#!/bin/bash\nexec -a \"$0\" /bin/bash -c \"echo '[2026-01-01 00:00:00.000] [picket-robot 1] "
-                    "[error] cannot open the camera'; sleep 0.5; exit 1\"\n")
-        os.chmod(robot, os.stat(robot).st_mode | stat.S_IEXEC)
+        # a "robot" that refuses its own command line at once: /bin/sh under the robot's name
+        os.symlink("/bin/sh", os.path.join(fake, "bin", "picket-robot"))
         rc, out = self.cli("up", "--scenario", "corridor", "--duration", "0", "--no-video",
                            env={"PICKET_BUILD_DIR": fake})
         self.assertEqual(rc, 1, out)
-        self.assertIn("robot-1 exited: cannot open the camera", out)
+        self.assertRegex(out, r"robot-1 exited: .*[Ii]llegal option")
         self.assertIn("stopped everything", out)
         procs = self.cli.procs()
         from picket_fleet.runs import proc_state
