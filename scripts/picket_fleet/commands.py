@@ -475,7 +475,7 @@ def main(argv):
             p.add_argument("--clock", choices=["realtime", "lockstep"], default="realtime")
             p.add_argument("--rtf", type=float, help="realtime clock: run this many times faster")
             p.add_argument("--netns", action="store_true", help="every process in its own network namespace (root)")
-        p.add_argument("--policy", default=os.environ.get("PICKET_POLICY", "thesis"),
+        p.add_argument("--policy", default=os.environ.get("PICKET_POLICY", "picket"),
                        help="decision policy of every robot")
         p.add_argument("--config", help="robot config YAML passed to every robot")
         p.add_argument("--duration", type=float, default=90.0, help="sim seconds to run (0 = until stopped)")

@@ -125,7 +125,7 @@ def add_parser(sub):
     p.add_argument("--minutes", type=float, required=True)
     p.add_argument("--scenario", default="open_field")
     p.add_argument("--robots", type=int, default=3)
-    p.add_argument("--policy", default=os.environ.get("PICKET_POLICY", "thesis"))
+    p.add_argument("--policy", default=os.environ.get("PICKET_POLICY", "picket"))
     p.add_argument("--config")
     p.add_argument("--gap", type=float, default=2.0, help="seconds between a heal and the next fault")
 
