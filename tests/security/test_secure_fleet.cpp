@@ -283,7 +283,7 @@ TEST_CASE("control: without security the same outsider discovers the fleet, read
   CHECK(num(seen, "events") > 0);
   CHECK(num(seen, "presence") > 0);
   CHECK(num(seen, "claims") > 10);
-  CHECK(num(seen, "sonar") > 10);
+  CHECK(num(seen, "sonar") > 0);  // best-effort keep-last-1 while the probe is busy writing: not every frame
   CHECK(num(seen, "wheels_matched") >= 1);
   CHECK(num(seen, "presence_matched") >= 1);
 }
