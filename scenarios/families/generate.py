@@ -179,6 +179,21 @@ class World:
                 paths.append((pts, r))
         return paths
 
+    def path_clear(self, intruder, margin=0.1):
+        """True if the intruder's scripted path keeps `margin` from every static obstacle's bounding box"""
+        saved = self.intruders
+        self.intruders = [intruder]
+        (pts, radius), = self.scripted_paths()
+        self.intruders = saved
+        for (ax, ay), (bx, by) in zip(pts, pts[1:] or pts):
+            n = max(1, int(math.hypot(bx - ax, by - ay) / 0.05))
+            for k in range(n + 1):
+                x, y = ax + (bx - ax) * k / n, ay + (by - ay) * k / n
+                if any(not o.get("waypoints") and obstacle_rect(o).distance_to_point(x, y) < radius + margin
+                       for o in self.obstacles):
+                    return False
+        return True
+
     def clear_of_everything(self, x, y, radius, clearance):
         """True if a circle at (x, y) keeps `clearance` to every body, start, spawn point and path"""
         t = 0.2  # wall thickness
@@ -424,11 +439,18 @@ def thesis_world(seed, name, family_note):
     w.robots = [{"id": r["id"], "start": jitter_pose(rng, r["start"], 0.1, 5)} for r in base["robots"]]
     w.spawn_points = [dict(p) for p in base.get("spawn_points", [])]
     for i in base["intruders"]:
-        start = jitter_pose(rng, i["start"], 0.5, 0)
-        m = dict(i["motion"])
-        m["heading_deg"] = round(m["heading_deg"] + rng.uniform(-20, 20), 1)
-        start["yaw_deg"] = m["heading_deg"]
-        w.intruders.append({"name": i["name"], "color": i["color"], "start": start, "motion": m})
+        # jitter again until its straight path keeps clear of every obstacle
+        for _ in range(100):
+            start = jitter_pose(rng, i["start"], 0.5, 0)
+            m = dict(i["motion"])
+            m["heading_deg"] = round(m["heading_deg"] + rng.uniform(-20, 20), 1)
+            start["yaw_deg"] = m["heading_deg"]
+            intruder = {"name": i["name"], "color": i["color"], "start": start, "motion": m}
+            if w.path_clear(intruder):
+                break
+        else:
+            raise SystemExit(f"{name}: no clear straight path for {i['name']}")
+        w.intruders.append(intruder)
     # the open area beyond the exit (x = 15), clear of the exit mouth
     w.add_clutter(rng, 4, (16.5, 1.2, 31.0, 14.8), keep_out=[Rect(14.5, 5.0, 17.5, 11.0)])
     return w
@@ -577,6 +599,42 @@ def family_moving(seed):
     return w
 
 
+def plot_families(path):
+    """one picture per family (its first seed): walls, obstacles and paths, robots red, intruders in their paint"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Circle, Polygon, Rectangle
+    fig, axes = plt.subplots(2, 4, figsize=(20, 9))
+    for ax, (family, make) in zip(axes.flat, FAMILIES.items()):
+        w = make(SEEDS[0])
+        ax.add_patch(Rectangle((0, 0), w.size[0], w.size[1], fill=False))
+        for o in w.obstacles:
+            x, y, c = o["pose"]["x"], o["pose"]["y"], [v / 255 for v in o["color"]]
+            if o.get("shape") == "cylinder":
+                ax.add_patch(Circle((x, y), o["radius_m"], facecolor=c, edgecolor="k", linewidth=0.5))
+            else:
+                sx, sy = o["size"]
+                yaw = math.radians(o["pose"].get("yaw_deg", 0))
+                corners = [(x + math.cos(yaw) * dx - math.sin(yaw) * dy, y + math.sin(yaw) * dx + math.cos(yaw) * dy)
+                           for dx, dy in ((-sx / 2, -sy / 2), (sx / 2, -sy / 2), (sx / 2, sy / 2), (-sx / 2, sy / 2))]
+                ax.add_patch(Polygon(corners, facecolor=c, edgecolor="k", linewidth=0.5))
+        for pts, _ in w.scripted_paths():
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], ":", color="k", linewidth=1)
+        for r in w.robots:
+            ax.add_patch(Circle((r["start"]["x"], r["start"]["y"]), ROBOT_RADIUS, color=(0.75, 0.12, 0.12)))
+        for i in w.intruders:
+            ax.add_patch(Rectangle((i["start"]["x"] - 0.22, i["start"]["y"] - 0.19), 0.45, 0.38,
+                                   color=[v / 255 for v in i["color"]]))
+        ax.set_xlim(0, w.size[0])
+        ax.set_ylim(0, w.size[1])
+        ax.set_aspect("equal")
+        ax.set_title(f"{family} (seed {SEEDS[0]} of {len(SEEDS)})")
+    axes.flat[-1].axis("off")
+    fig.tight_layout()
+    fig.savefig(path, dpi=60)
+
+
 FAMILIES = {"thesis": family_thesis, "bends": family_bends, "open": family_open, "dim": family_dim,
             "coloured": family_coloured, "crowd": family_crowd, "moving": family_moving}
 
@@ -584,7 +642,10 @@ FAMILIES = {"thesis": family_thesis, "bends": family_bends, "open": family_open,
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--check", action="store_true", help="only say whether the files are up to date (exit 1 if not)")
+    ap.add_argument("--plot", metavar="PNG", help="also draw the first seed of every family into PNG (matplotlib)")
     args = ap.parse_args(argv)
+    if args.plot:
+        plot_families(args.plot)
     stale = []
     for family, make in FAMILIES.items():
         folder = os.path.join(HERE, family)
