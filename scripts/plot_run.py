@@ -5,8 +5,9 @@ picket-monitor) into RUN_DIR as PNG files:
   trajectories.png        top-down map: arena, obstacles, each robot's path, the intruders' paths
   centering_robot_<id>.png left/right clearance, gap, midpoint and offset in the passage (thesis Fig. 23-26)
   follow_distance.png     distance to the followed intruder over time (thesis Fig. 31)
-  coverage.png            cumulative coverage per intruder over time
+  coverage.png            cumulative coverage per intruder over time (in view) and detected / followed by body
   clearance.png           each robot's clearance to the nearest obstacle, wall or robot
+  stuck.png               contact time per collision type (from metrics.json) and each robot's wedged stretches
 
 Exit status: 0 drawn, 2 bad arguments or input, 3 matplotlib missing.
 """
@@ -199,7 +200,13 @@ def plot_coverage(ts, run_dir):
         if name in c["followed"]:
             ax.plot(t, nums(c["followed"][name]), color=color, ls="--", label=f"{name} followed")
     if c["mean_seen"]:
-        ax.plot(t, nums(c["mean_seen"]), color="black", lw=2, label="mean seen")
+        ax.plot(t, nums(c["mean_seen"]), color="black", lw=2, label="mean in view (truth pixels)")
+    d = ts.get("detection", {})
+    if d.get("t_s"):
+        td = nums(d["t_s"])
+        ax.plot(td, nums(d["mean_detected"]), color="black", lw=2, ls=":", label="mean detected (claims)")
+        ax.plot(td, nums(d["mean_followed"]), color="black", lw=2, ls="--", label="mean followed (by body)")
+        ax.plot(td, nums(d["all_followed"]), color="purple", lw=2, label="all followed at once")
     ax.set_ylim(-0.02, 1.02)
     ax.set_xlabel("sim time (s)")
     ax.set_ylabel("fraction of frames so far")
@@ -224,6 +231,44 @@ def plot_clearance(ts, run_dir):
     save(fig, run_dir, "clearance.png")
 
 
+def plot_stuck(ts, run_dir):
+    metrics = {}
+    try:
+        with open(os.path.join(run_dir, "metrics.json")) as f:
+            metrics = json.load(f)
+    except (OSError, ValueError):
+        pass
+    contact = metrics.get("collisions", {}).get("contact_s", {})
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.5), gridspec_kw={"width_ratios": [1, 2]})
+    names = sorted(contact)
+    ax1.bar(range(len(names)), [contact[n] for n in names], color="#d62728")
+    ax1.set_xticks(range(len(names)))
+    ax1.set_xticklabels([n.replace("robot_", "r-") for n in names], rotation=30, fontsize=8)
+    ax1.set_ylabel("seconds touching")
+    ax1.set_title("contact time per type")
+    end = 0.0
+    for rid, r in ts.get("robots", {}).items():
+        if r["t_s"]:
+            end = max(end, nums(r["t_s"])[-1] or 0.0)
+    wedged = ts.get("wedged", {})
+    ids = sorted(wedged, key=int)
+    for row, rid in enumerate(ids):
+        changes = wedged[rid]
+        for i, (t, on) in enumerate(changes):
+            if not on:
+                continue
+            t_end = changes[i + 1][0] if i + 1 < len(changes) else end
+            ax2.broken_barh([(t, max(t_end - t, 0.01))], (row - 0.4, 0.8), color=robot_color(rid))
+    ax2.set_yticks(range(len(ids)))
+    ax2.set_yticklabels([f"robot {i}" for i in ids], fontsize=8)
+    ax2.set_xlim(0, max(end, 1.0))
+    ax2.set_xlabel("sim time (s)")
+    wedged_n = metrics.get("stuck", {}).get("wedged_robots", 0)
+    ax2.set_title(f"wedged: < 0.3 m in 10 s, not at a standoff ({wedged_n} robots)")
+    ax2.grid(alpha=0.3)
+    save(fig, run_dir, "stuck.png")
+
+
 def main(argv):
     if len(argv) != 2:
         print(__doc__, file=sys.stderr)
@@ -241,7 +286,8 @@ def main(argv):
     plot_follow(ts, run_dir)
     plot_coverage(ts, run_dir)
     plot_clearance(ts, run_dir)
-    print(f"plot_run.py: wrote trajectories, {n} centring, follow, coverage and clearance plots into {run_dir}")
+    plot_stuck(ts, run_dir)
+    print(f"plot_run.py: wrote trajectories, {n} centring, follow, coverage, clearance and stuck plots into {run_dir}")
     return 0
 
 

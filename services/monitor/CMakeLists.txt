@@ -4,7 +4,7 @@ add_subdirectory(metrics)
 add_subdirectory(report)
 add_subdirectory(video)
 
-add_executable(picket-monitor main.cpp monitor_node.cpp wire_convert.cpp)
+add_executable(picket-monitor main.cpp monitor_node.cpp claim_intake.cpp wire_convert.cpp)
 target_link_libraries(picket-monitor PRIVATE picket_metrics picket_report picket_video picket_wire
   picket_scenario CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
 # where scripts/plot_run.py lives (overridable with --plot-script)

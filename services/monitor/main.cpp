@@ -2,6 +2,7 @@
 // top-down video into the run folder; it never steers
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <signal.h>
 
 #include <exception>
 #include <string>
@@ -17,6 +18,7 @@
 int main(int argc, char** argv) {
   picket::wire::ShutdownSignal shutdown;  // first: every later thread inherits the blocked signals
   picket::wire::init_logging("picket-monitor");
+  ::signal(SIGPIPE, SIG_IGN);  // a dead ffmpeg child is seen as a failed write, not a fatal signal
 
   picket::monitor::MonitorOptions options;
   options.plot_script = std::string(PICKET_SOURCE_DIR) + "/scripts/plot_run.py";

@@ -24,6 +24,9 @@ constexpr dds_duration_t kWaitTimeout = DDS_MSECS(50);
 constexpr auto kStopDrain = std::chrono::milliseconds(300);
 constexpr auto kStatusPeriod = std::chrono::seconds(1);
 constexpr auto kProgressPeriod = std::chrono::seconds(5);
+// partial metrics.json and report.md: every this much sim time, at most once per kPartialWall
+constexpr double kPartialSim_s = 5.0;
+constexpr auto kPartialWall = std::chrono::seconds(2);
 // the plot script's time bound
 constexpr auto kPlotTimeout = std::chrono::seconds(180);
 // samples taken per call
@@ -55,7 +58,7 @@ MonitorNode::MonitorNode(const MonitorOptions& options, wire::ShutdownSignal& sh
       participant_(),
       truth_reader_(participant_, std::string(wire::kSimTruthTopic), wire::Profile::kTruth),
       event_reader_(participant_, std::string(wire::kSimEventsTopic), wire::Profile::kEvent),
-      claim_reader_(participant_, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim) {
+      intake_(std::make_unique<ClaimIntake>(participant_)) {
   shutdown_.attach(participant_.handle(), truth_reader_.waitset());
   std::filesystem::create_directories(options_.out_dir);
   if (options_.video) {
@@ -105,6 +108,40 @@ std::string MonitorNode::run() {
       log_progress();
       next_progress = now + kProgressPeriod;
     }
+    if (metrics_.frames() > 0 && metrics_.sim_time_s() >= next_partial_sim_s_ && now >= next_partial_wall_) {
+      write_partial();
+      next_partial_sim_s_ = metrics_.sim_time_s() + kPartialSim_s;
+      next_partial_wall_ = now + kPartialWall;
+    }
+  }
+}
+
+ReportContext MonitorNode::report_context(const std::string& end_reason) const {
+  ReportContext ctx;
+  ctx.scenario_file = options_.scenario_file.string();
+  ctx.end_reason = end_reason;
+  ctx.wall_duration_s = seconds_since(started_);
+  if (video_) {
+    ctx.video_file = video_->file_name();
+    ctx.video_note = std::to_string(video_->frames_written()) + " frames, " + video_->codec() + ", " +
+                     std::to_string(video_->frames_dropped()) + " dropped";
+  } else {
+    ctx.video_note = options_.video ? video_note_ : "run the monitor with --video for one";
+  }
+  ctx.mask_note = mask_note_;
+  return ctx;
+}
+
+void MonitorNode::write_partial() {
+  try {
+    const RunSummary summary = metrics_.summary();
+    write_metrics_file(options_.out_dir, summary, metrics_, true);
+    ReportContext ctx = report_context("still running");
+    ctx.partial = true;
+    ctx.plot_note = "drawn at the end of the run";
+    write_report(options_.out_dir, summary, metrics_, ctx);
+  } catch (const std::exception& e) {
+    spdlog::warn("partial report: {}", e.what());
   }
 }
 
@@ -123,6 +160,7 @@ void MonitorNode::drain_truth() {
         }
       }
       last_truth_at_ = Clock::now();
+      drain_claims();  // the claims read meanwhile go in first: they may decide on earlier frames
       metrics_.add_truth(frame);
       if (video_) {
         ensure_sensor_readers(frame);
@@ -134,13 +172,12 @@ void MonitorNode::drain_truth() {
 }
 
 void MonitorNode::drain_claims() {
-  for (;;) {
-    auto samples = claim_reader_.take(kTakeBatch);
-    if (samples.empty()) return;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      if (!samples.info(i).valid_data) continue;
-      const ClaimSample claim = to_claim(samples[i]);
-      claim_at_[claim.robot_id] = Clock::now();
+  ClaimIntake::Batch batch = intake_->take();
+  for (const auto& [id, reason] : batch.refused) metrics_.add_refused_claim(id, reason);
+  if (!batch.credited.empty()) {
+    const auto now = Clock::now();
+    for (const auto& claim : batch.credited) {
+      claim_at_[claim.robot_id] = now;
       metrics_.add_claim(claim);
     }
   }
@@ -262,30 +299,25 @@ void MonitorNode::log_progress() {
 
 bool MonitorNode::finish(const std::string& end_reason) {
   bool ok = true;
-  drain_claims();
+  spdlog::info("finishing (1/4): taking the last claims, truth and events");
   drain_truth();
+  intake_->stop();
+  drain_claims();
   drain_events();
   const RunSummary summary = metrics_.summary();
+  spdlog::info("finishing (2/4): writing metrics.json and timeseries.json");
   try {
     write_data_files(options_.out_dir, summary, metrics_);
   } catch (const std::exception& e) {
     spdlog::error("report: {}", e.what());
     ok = false;
   }
-
-  ReportContext ctx;
-  ctx.scenario_file = options_.scenario_file.string();
-  ctx.end_reason = end_reason;
-  ctx.wall_duration_s = seconds_since(started_);
   if (video_) {
+    spdlog::info("finishing (3/4): closing the video");
     video_->finish();
-    ctx.video_file = video_->file_name();
-    ctx.video_note = std::to_string(video_->frames_written()) + " frames, " + video_->codec() + ", " +
-                     std::to_string(video_->frames_dropped()) + " dropped";
-    spdlog::info("video: {} ({})", (options_.out_dir / video_->file_name()).string(), ctx.video_note);
-  } else {
-    ctx.video_note = options_.video ? video_note_ : "run the monitor with --video for one";
   }
+  ReportContext ctx = report_context(end_reason);
+  if (video_) spdlog::info("video: {} ({})", (options_.out_dir / video_->file_name()).string(), ctx.video_note);
   ctx.plot_note = options_.plots ? "being drawn by scripts/plot_run.py (if this stays, the monitor was stopped first)"
                                  : "the monitor ran with --no-plots";
   auto write = [&] {
@@ -298,6 +330,7 @@ bool MonitorNode::finish(const std::string& end_reason) {
   };
   write();
   if (options_.plots) {
+    spdlog::info("finishing (4/4): drawing the plots (scripts/plot_run.py)");
     const PlotOutcome plots = run_plot_script(options_.plot_script, options_.out_dir, kPlotTimeout);
     ctx.plots = plots.plots;
     ctx.plot_note = plots.note;

@@ -11,7 +11,9 @@
 #include <optional>
 #include <string>
 
+#include "claim_intake.hpp"
 #include "picket/monitor/mosaic.hpp"
+#include "picket/monitor/report.hpp"
 #include "picket/monitor/run_metrics.hpp"
 #include "picket/monitor/top_down.hpp"
 #include "picket/monitor/video_recorder.hpp"
@@ -56,7 +58,9 @@ class MonitorNode {
   void ensure_sensor_readers(const TruthFrame& frame);
   void render_video_frame();
   void write_status(bool finished);
+  void write_partial();
   void log_progress();
+  ReportContext report_context(const std::string& end_reason) const;
 
   MonitorOptions options_;
   wire::ShutdownSignal& shutdown_;
@@ -67,19 +71,22 @@ class MonitorNode {
   wire::Participant participant_;
   wire::Reader<picket_msg_WorldTruth> truth_reader_;
   wire::Reader<picket_msg_SimEvent> event_reader_;
-  wire::Reader<picket_msg_Claim> claim_reader_;
+  std::unique_ptr<ClaimIntake> intake_;
   std::map<std::uint32_t, std::unique_ptr<RobotSensors>> sensors_;
 
   std::optional<std::chrono::steady_clock::time_point> last_truth_at_;
   std::optional<std::chrono::steady_clock::time_point> stopping_at_;
   std::map<std::uint32_t, std::chrono::steady_clock::time_point> claim_at_;
   std::uint64_t bad_samples_{0};
+  double next_partial_sim_s_{0.0};  // the next partial metrics.json / report.md at this sim time ...
+  std::chrono::steady_clock::time_point next_partial_wall_{};  // ... and no sooner than this
 
   std::unique_ptr<VideoRecorder> video_;
   std::unique_ptr<TopDownRenderer> top_down_;
   std::map<std::uint32_t, std::array<float, 8>> sonar_;
   std::map<std::uint32_t, CameraImage> images_;
   std::string video_note_;
+  std::string mask_note_{"the monitor's own colour classifier on the robot's camera image"};  // what the mask tiles show
   int video_errors_{0};
 };
 

@@ -3,6 +3,7 @@
 #include "picket/wire/topics.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace picket::monitor {
 namespace {
@@ -63,6 +64,16 @@ TruthFrame to_truth_frame(const picket_msg_WorldTruth& m) {
     t.robots.push_back(s);
   }
   return t;
+}
+
+std::optional<std::string> claim_out_of_bounds(const picket_msg_Claim& m) {
+  auto too_long = [](const char* s) { return s != nullptr && ::strnlen(s, kMaxClaimString + 1) > kMaxClaimString; };
+  if (m.sightings._length > kMaxClaimSightings) return std::string("too_many_sightings");
+  if (too_long(m.target)) return std::string("string_too_long");
+  for (std::uint32_t i = 0; i < m.sightings._length; ++i) {
+    if (too_long(m.sightings._buffer[i].intruder)) return std::string("string_too_long");
+  }
+  return std::nullopt;
 }
 
 ClaimSample to_claim(const picket_msg_Claim& m) {

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <optional>
 #include <string>
 
 #include "fleet.h"
@@ -14,6 +16,11 @@ namespace picket::monitor {
 
 // A WorldTruth as a TruthFrame.
 TruthFrame to_truth_frame(const picket_msg_WorldTruth& msg);
+// the most sightings and the longest name a credited claim may carry
+inline constexpr std::size_t kMaxClaimSightings = 64;
+inline constexpr std::size_t kMaxClaimString = 64;
+// Why a claim is refused before it is read ("too_many_sightings", "string_too_long"), nullopt when in bounds.
+std::optional<std::string> claim_out_of_bounds(const picket_msg_Claim& msg);
 // A Claim as a ClaimSample.
 ClaimSample to_claim(const picket_msg_Claim& msg);
 // A SimEvent as an EventSample.

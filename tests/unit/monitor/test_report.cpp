@@ -1,4 +1,8 @@
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
 
 #include <unistd.h>
 
@@ -88,9 +92,19 @@ TEST_CASE("metrics.json has every key picket demo and the docs read", "[monitor]
   // robot 2 never answered: its latency has no percentiles, rather than a null or NaN
   CHECK(j["latency_ms"]["robots"]["2"]["samples"] == 0);
   CHECK_FALSE(j["latency_ms"]["robots"]["2"].contains("p50"));
-  // nothing non-finite anywhere: strict JSON
-  CHECK_NOTHROW(nlohmann::json::parse(j.dump()));
-  CHECK(j.dump().find("null") == std::string::npos);
+  // nothing non-finite anywhere (nlohmann would write NaN as null): strict JSON with every number known
+  std::function<void(const nlohmann::json&, const std::string&)> finite = [&](const nlohmann::json& v,
+                                                                              const std::string& at) {
+    if (v.is_number_float()) {
+      INFO(at);
+      CHECK(std::isfinite(v.get<double>()));
+    }
+    if (v.is_structured()) {
+      for (auto it = v.begin(); it != v.end(); ++it) finite(*it, at + "/" + (v.is_object() ? it.key() : std::string("[]")));
+    }
+    CHECK_FALSE(v.is_null());
+  };
+  finite(j, "");
 }
 
 TEST_CASE("timeseries.json holds what the plots draw", "[monitor][report]") {
@@ -149,21 +163,26 @@ TEST_CASE("files are written through a rename, status.json carries the live fiel
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("scripts/plot_run.py draws the plots from a run folder", "[monitor][report][plots]") {
+// hidden from discovery: ctest runs it as monitor_plot_script, where exit code 77 is a skip
+TEST_CASE("scripts/plot_run.py draws the plots from a run folder", "[monitor][report][.][plots]") {
+  if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+    std::fprintf(stderr, "skipped: python3 with matplotlib is not available\n");
+    std::exit(77);  // a ctest skip (SKIP_RETURN_CODE 77), never a silent pass
+  }
   const auto dir = temp_dir("plots");
   const RunMetrics m = small_run();
   write_data_files(dir, m.summary(), m);
   const PlotOutcome out =
-      run_plot_script(std::filesystem::path(PICKET_SOURCE_DIR) / "scripts" / "plot_run.py", dir, std::chrono::seconds(60));
-  if (!out.ok && (out.note.find("matplotlib") != std::string::npos || out.note.find("python3 is not") != std::string::npos)) {
-    WARN("skipped: " << out.note);
-    std::filesystem::remove_all(dir);
-    return;
-  }
+      run_plot_script(std::filesystem::path(PICKET_SOURCE_DIR) / "scripts" / "plot_run.py", dir, std::chrono::seconds(120));
   INFO(out.note << "\n" << slurp(dir / "plots.log"));
   REQUIRE(out.ok);
   for (const char* png : {"trajectories.png", "coverage.png", "follow_distance.png", "centering_robot_1.png",
                           "clearance.png"}) {
+    INFO(png);
+    CHECK(std::find(out.plots.begin(), out.plots.end(), png) != out.plots.end());
+  }
+  // contact time and wedged stretches: drawn whether or not a robot was wedged
+  for (const char* png : {"stuck.png"}) {
     INFO(png);
     CHECK(std::find(out.plots.begin(), out.plots.end(), png) != out.plots.end());
   }

@@ -63,6 +63,7 @@ void add_counts(SelectionCounts& into, const SelectionCounts& c) {
   into.contested += c.contested;
   into.contested_agreeing += c.contested_agreeing;
   into.unmatched += c.unmatched;
+  into.unattributed += c.unattributed;
 }
 
 // the value of a series at time t: its last sample at or before t (the first sample before it)
@@ -107,7 +108,8 @@ std::size_t CollisionSummary::total() const {
 RunMetrics::RunMetrics(const scenario::Scenario& sc) : RunMetrics(sc, metrics_config_for(sc)) {}
 
 RunMetrics::RunMetrics(const scenario::Scenario& sc, const MetricsConfig& config)
-    : scenario_(sc), config_(config), floor_(make_floor_map(sc)) {
+    : scenario_(sc), config_(config), floor_(make_floor_map(sc)), classes_(sc) {
+  register_metrics();
   for (const auto& f : floor_.static_bodies) known_kinds_[f.name] = f.kind;
   for (const auto& f : floor_.moving_bodies) known_kinds_[f.name] = f.kind;
   for (const auto& name : floor_.intruders) {
@@ -117,6 +119,33 @@ RunMetrics::RunMetrics(const scenario::Scenario& sc, const MetricsConfig& config
     coverage_.seen[name];
     coverage_.followed[name];
   }
+}
+
+void RunMetrics::register_metrics() {
+  // each metric: one file and one line here
+  auto claims = std::make_unique<ClaimCountMetric>();
+  claim_count_ = claims.get();
+  metrics_.push_back(std::move(claims));
+
+  CoverageSettings cov;
+  cov.min_visible_pixels = config_.min_visible_pixels;
+  cov.claim_stale_frames = config_.claim_stale_frames;
+  cov.camera_forward_m = config_.camera_forward_m;
+  auto coverage = std::make_unique<CoverageMetric>(scenario_, cov);
+  coverage_metric_ = coverage.get();
+  metrics_.push_back(std::move(coverage));
+
+  std::vector<std::string> types;
+  for (std::size_t i = 0; i < kCollisionTypes; ++i) types.emplace_back(collision_type_name(static_cast<CollisionType>(i)));
+  auto stuck = std::make_unique<StuckMetric>(
+      StuckSettings{}, [this](const std::string& a, const std::string& b) { return static_cast<std::size_t>(classify(a, b)); },
+      types);
+  stuck_ = stuck.get();
+  metrics_.push_back(std::move(stuck));
+}
+
+void RunMetrics::add_refused_claim(std::uint32_t robot_id, const std::string& reason) {
+  claim_count_->add_refused(robot_id, reason);
 }
 
 BodyKind RunMetrics::kind_of(const std::string& name) const {
@@ -171,6 +200,7 @@ void RunMetrics::add_truth(const TruthFrame& t) {
   add_bodies(t);
   add_robot_geometry(t);
   add_coverage(t);
+  for (const auto& m : metrics_) m->add_truth(t);
 
   window_.push_back(t);
   while (window_.size() > std::max<std::size_t>(config_.window_frames, 1)) window_.pop_front();
@@ -366,6 +396,7 @@ void RunMetrics::add_claim(const ClaimSample& c) {
   auto& latest = latest_claims_[c.robot_id];
   if (latest.session != c.session || c.frame >= latest.frame || latest.mode.empty()) latest = c;
   ++claim_counts_[c.robot_id];
+  for (const auto& m : metrics_) m->add_claim(c);
   if (std::isfinite(c.decision_us)) decision_us_.push_back(c.decision_us);
   ++mode_counts_[c.robot_id][c.mode];
   if (!last_frame_ || c.frame > *last_frame_) {
@@ -384,15 +415,19 @@ void RunMetrics::add_claim(const ClaimSample& c) {
 }
 
 void RunMetrics::evaluate_claim(const ClaimSample& c, const TruthFrame& t) {
+  for (const auto& m : metrics_) m->add_matched_claim(c, t);
+  // the bodies the claim means, by geometry against this frame's truth
+  const AttributedClaim attributed = attribute_claim(classes_, t, c, config_.camera_forward_m);
+  const std::string target_body = attributed.target ? *attributed.target : std::string();
   FollowPoint p;
   p.t_s = t.t_s;
   p.frame = c.frame;
   p.mode = c.mode;
-  p.target = c.target;
+  p.target = target_body.empty() ? c.target : target_body;
   p.following = !c.target.empty() && (c.mode == "pursue" || c.mode == "stop");
   p.claimed_distance_m = c.target_distance_m;
   const BodySample* robot = find_robot_body(t, c.robot_id);
-  const BodySample* target = c.target.empty() ? nullptr : find_body(t, c.target);
+  const BodySample* target = target_body.empty() ? nullptr : find_body(t, target_body);
   if (robot != nullptr && target != nullptr) {
     p.centre_distance_m = std::hypot(target->x_m - robot->x_m, target->y_m - robot->y_m);
     Footprint body;
@@ -409,8 +444,16 @@ void RunMetrics::evaluate_claim(const ClaimSample& c, const TruthFrame& t) {
   robot_series_[c.robot_id].follow.push_back(p);
 
   if (c.target.empty()) return;
+  if (target_body.empty()) {
+    ++selection_[c.robot_id].counts.unattributed;  // its target matches no body of its class
+    return;
+  }
+  // judged among the intruders this robot detected (its sightings, by body), truly in view
+  std::set<std::string> detected(attributed.sighted.begin(), attributed.sighted.end());
+  detected.insert(target_body);
   std::map<std::string, double> seen;
   for (const auto& v : t.views) {
+    if (!c.sightings.empty() && !detected.contains(v.intruder)) continue;
     if (v.robot_id == c.robot_id && v.pixels >= config_.min_visible_pixels && std::isfinite(v.distance_m)) {
       const auto it = seen.find(v.intruder);
       if (it == seen.end() || v.distance_m < it->second) seen[v.intruder] = v.distance_m;
@@ -419,8 +462,8 @@ void RunMetrics::evaluate_claim(const ClaimSample& c, const TruthFrame& t) {
   if (seen.empty()) return;
   const auto nearest = std::min_element(seen.begin(), seen.end(),
                                         [](const auto& a, const auto& b) { return a.second < b.second; });
-  const bool strict = c.target == nearest->first;
-  const auto claimed = seen.find(c.target);
+  const bool strict = target_body == nearest->first;
+  const auto claimed = seen.find(target_body);
   const bool agrees =
       strict || (claimed != seen.end() && claimed->second - nearest->second <= config_.selection_tie_m);
   auto& sel = selection_[c.robot_id];
@@ -433,18 +476,21 @@ void RunMetrics::evaluate_claim(const ClaimSample& c, const TruthFrame& t) {
   ChoiceSnapshot snap;
   snap.frame = c.frame;
   snap.t_s = t.t_s;
-  snap.target = c.target;
+  snap.target = target_body;
   snap.nearest = nearest->first;
   snap.agrees = agrees;
   snap.true_distance_m = seen;
   for (const auto& s : c.sightings) {
-    if (std::isfinite(s.distance_m)) snap.measured_distance_m[s.intruder] = s.distance_m;
+    const auto body = attribute_sighting(classes_, t, c.robot_id, config_.camera_forward_m, s.intruder, s.bearing_rad,
+                                         s.distance_m);
+    if (body && std::isfinite(s.distance_m)) snap.measured_distance_m[*body] = s.distance_m;
   }
   if (!sel.first_choice) sel.first_choice = snap;
   sel.last_choice = std::move(snap);
 }
 
 void RunMetrics::add_event(const EventSample& e) {
+  for (const auto& m : metrics_) m->add_event(e);
   ++event_counts_[e.kind];
   if (events_.size() < kMaxEventsKept) events_.push_back(e);
 }

@@ -46,7 +46,8 @@ json latency_json(const LatencyStats& l) {
 json selection_json(const SelectionCounts& s) {
   json o = {{"compared", s.compared},   {"agreeing", s.agreeing},
             {"strict_agreeing", s.strict_agreeing}, {"contested", s.contested},
-            {"contested_agreeing", s.contested_agreeing}, {"unmatched", s.unmatched}};
+            {"contested_agreeing", s.contested_agreeing}, {"unmatched", s.unmatched},
+            {"unattributed", s.unattributed}};
   put(o, "fraction", s.fraction());
   put(o, "strict_fraction", s.strict_fraction());
   put(o, "contested_fraction", s.contested_fraction());
@@ -64,8 +65,9 @@ json choice_json(const ChoiceSnapshot& c) {
 
 }  // namespace
 
-json metrics_json(const RunSummary& s, const RunMetrics& m) {
+json metrics_json(const RunSummary& s, const RunMetrics& m, bool partial) {
   json out;
+  out["partial"] = partial;
   out["scenario"] = s.scenario;
   out["frames"] = s.frames;
   out["frames_missed"] = s.frames_missed;
@@ -193,6 +195,8 @@ json metrics_json(const RunSummary& s, const RunMetrics& m) {
   std::size_t total_events = 0;
   for (const auto& [kind, n] : s.event_counts) total_events += n;
   out["events"] = {{"total", total_events}, {"counts", s.event_counts}};
+  // the per-metric accumulators add their own keys (claims, coverage detail, contact time, stuck)
+  for (const auto& metric : m.metrics()) metric->to_json(out);
   return out;
 }
 
@@ -258,6 +262,20 @@ json timeseries_json(const RunMetrics& m) {
     bodies[name] = o;
   }
 
+  json detection = {{"t_s", json::array()}, {"mean_detected", json::array()}, {"mean_followed", json::array()},
+                    {"all_followed", json::array()}};
+  for (const auto& row : m.coverage().series()) {
+    detection["t_s"].push_back(ts(row[0]));
+    detection["mean_detected"].push_back(ts(row[1]));
+    detection["mean_followed"].push_back(ts(row[2]));
+    detection["all_followed"].push_back(ts(row[3]));
+  }
+  json wedged = json::object();
+  for (const auto& [id, changes] : m.stuck().wedged_changes()) {
+    json rows = json::array();
+    for (const auto& c : changes) rows.push_back({ts(c[0]), c[1] > 0.5});
+    wedged[key(id)] = rows;
+  }
   const CoverageSeries& c = m.coverage_series();
   json coverage = {{"t_s", ts_array(c.t_s)}, {"mean_seen", ts_array(c.mean_seen)}, {"seen", json::object()},
                    {"followed", json::object()}};
@@ -277,6 +295,8 @@ json timeseries_json(const RunMetrics& m) {
           {"robots", robots},
           {"bodies", bodies},
           {"coverage", coverage},
+          {"detection", detection},
+          {"wedged", wedged},
           {"events", events}};
 }
 
@@ -297,9 +317,16 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
   }
 }
 
-void write_data_files(const std::filesystem::path& run_dir, const RunSummary& summary, const RunMetrics& metrics) {
+void write_metrics_file(const std::filesystem::path& run_dir, const RunSummary& summary, const RunMetrics& metrics,
+                        bool partial) {
   std::filesystem::create_directories(run_dir);
-  write_file_atomic(run_dir / "metrics.json", metrics_json(summary, metrics).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  write_file_atomic(run_dir / "metrics.json",
+                    metrics_json(summary, metrics, partial).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
+                        "\n");
+}
+
+void write_data_files(const std::filesystem::path& run_dir, const RunSummary& summary, const RunMetrics& metrics) {
+  write_metrics_file(run_dir, summary, metrics, false);
   write_file_atomic(run_dir / "timeseries.json", timeseries_json(metrics).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 

@@ -52,7 +52,17 @@ std::string md_escape(std::string s) {
 }
 
 void section_summary(std::ostringstream& o, const RunSummary& s, const RunMetrics& m, const ReportContext& ctx) {
+  const ClaimCounts claims = m.claim_counts().total();
+  const CoverageSummary cov = m.coverage().summary();
   o << "| | |\n|---|---|\n";
+  if (claims.missed() > 0) {
+    o << "| **claims missed** | **" << claims.missed() << " of " << claims.published
+      << " published claims never reached the monitor: claim-based numbers below are incomplete** |\n";
+  }
+  if (m.claim_counts().refused_total() > 0) {
+    o << "| **claims refused** | **" << m.claim_counts().refused_total()
+      << " claims were not credited (forged or out of bounds; see Robot processes)** |\n";
+  }
   o << "| scenario | `" << s.scenario << "` (" << md_escape(ctx.scenario_file) << ") |\n";
   if (s.frames == 0) {
     o << "| truth frames | none received (is the sim running, with the same PICKET_DDS_TAG?) |\n";
@@ -63,8 +73,16 @@ void section_summary(std::ostringstream& o, const RunSummary& s, const RunMetric
   o << "| real-time factor (last truth) | " << num(s.rtf) << " |\n";
   o << "| monitor ended | " << md_escape(ctx.end_reason) << " after " << num(ctx.wall_duration_s, 1) << " s wall |\n";
   o << "| collisions involving a robot | " << s.collisions.total() << " |\n";
-  o << "| coverage (mean fraction of frames each intruder is seen) | " << pct(s.coverage_mean) << " |\n";
-  o << "| followed (mean fraction of frames each intruder is claimed) | " << pct(s.followed_mean) << " |\n";
+  o << "| claims received / published | " << claims.received << " / " << claims.published << " |\n";
+  o << "| detected (mean fraction of frames some robot's claim sees each intruder) | " << pct(cov.mean_detected())
+    << " |\n";
+  o << "| followed (mean fraction of frames some live robot follows each intruder, by body) | "
+    << pct(cov.mean_followed()) << " |\n";
+  o << "| all followed (fraction of frames every intruder is followed at once) | " << pct(cov.all_followed()) << " |\n";
+  o << "| in view (truth pixels: mean fraction of frames some camera shows each intruder) | " << pct(s.coverage_mean)
+    << " |\n";
+  o << "| wedged robots (moved < 0.3 m in 10 s, online, not at a standoff) | "
+    << m.stuck().wedged_robots() << " |\n";
   o << "| target choice agrees with truth | " << pct(s.selection.fraction()) << " of " << s.selection.compared
     << " claims (strict " << pct(s.selection.strict_fraction()) << "; with two or more in view "
     << pct(s.selection.contested_fraction()) << " of " << s.selection.contested << ") |\n";
@@ -303,30 +321,57 @@ void section_table4(std::ostringstream& o, const RunSummary& s, const ReportCont
   o << "\n" << plot_if(ctx, "follow_distance.png", "distance to the followed intruder over time (like the thesis's Fig. 31)");
 }
 
-void section_coverage(std::ostringstream& o, const RunSummary& s, const ReportContext& ctx) {
+void section_coverage(std::ostringstream& o, const RunSummary& s, const RunMetrics& m, const ReportContext& ctx) {
+  const CoverageSummary cov = m.coverage().summary();
   o << "## Coverage (Parker's CMOMMT)\n\n";
-  o << "Fraction of truth frames in which at least one robot's camera sees the intruder, and in which at "
-       "least one live robot claims it. The thesis leaves \"each intruder followed by at least one robot\" "
-       "open; this is that measure.\n\n";
-  o << "| intruder | seen | followed | first detection (s) | first followed (s) | starts moving (s) | path (m) |\n"
-       "|---|---|---|---|---|---|---|\n";
-  for (const auto& [name, i] : s.intruders) {
-    o << "| " << name << " | " << pct(i.seen_fraction) << " | " << pct(i.followed_fraction) << " | "
-      << num(i.first_seen_s, 1) << " | " << num(i.first_followed_s, 1) << " | " << num(i.moving_since_s, 1) << " | "
-      << num(i.path_m) << " |\n";
+  o << "Per intruder body, the fraction of truth frames in which: *in view* - some robot's camera image holds at "
+       "least " << m.config().min_visible_pixels << " of its pixels (truth, what the renderer drew, whether or not "
+       "a robot noticed); *detected* - some live robot's current claim has a sighting matched to that body; "
+       "*followed* - some live robot's current claim has that body as its target. Sightings and targets are "
+       "matched to bodies by geometry (bearing and depth from the robot's true pose), not by colour name. "
+       "*All followed*: every intruder followed at once. The thesis leaves \"each intruder followed by at least "
+       "one robot\" open; this is that measure.\n\n";
+  o << "| intruder | in view (truth) | detected | followed | first in view (s) | first detection (s) | first followed (s) "
+       "| starts moving (s) | path (m) |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [name, c] : cov.intruders) {
+    const auto i = s.intruders.find(name);
+    o << "| " << name << " | " << pct(cov.fraction(c.in_view_frames)) << " | " << pct(cov.fraction(c.detected_frames))
+      << " | " << pct(cov.fraction(c.followed_frames)) << " | " << num(c.first_in_view_s, 1) << " | "
+      << num(c.first_detected_s, 1) << " | " << num(c.first_followed_s, 1) << " | "
+      << (i != s.intruders.end() ? num(i->second.moving_since_s, 1) : "-") << " | "
+      << (i != s.intruders.end() ? num(i->second.path_m) : "-") << " |\n";
   }
-  o << "| mean | " << pct(s.coverage_mean) << " | " << pct(s.followed_mean) << " | | | | |\n\n";
+  o << "| mean | " << pct(cov.mean_in_view()) << " | " << pct(cov.mean_detected()) << " | " << pct(cov.mean_followed())
+    << " | | | | | |\n\n";
+  o << "All followed: " << pct(cov.all_followed()) << " of " << cov.frames << " frames.\n\n";
   o << plot_if(ctx, "coverage.png", "coverage over time");
 }
 
-void section_collisions(std::ostringstream& o, const RunSummary& s) {
-  o << "## Collisions and clearance\n\n";
-  o << "A collision is one contact episode: a pair of bodies touching over consecutive truth frames.\n\n";
-  o << "| type | episodes |\n|---|---|\n";
+void section_collisions(std::ostringstream& o, const RunSummary& s, const RunMetrics& m, const ReportContext& ctx) {
+  o << "## Collisions, contact time and stuck robots\n\n";
+  o << "A collision is one contact episode: a pair of bodies touching over consecutive truth frames; contact "
+       "time is the seconds of touching, summed over pairs.\n\n";
+  o << "| type | episodes | contact (s) |\n|---|---|---|\n";
+  double contact_total = 0.0;
   for (std::size_t i = 0; i < kCollisionTypes; ++i) {
-    o << "| " << collision_type_name(static_cast<CollisionType>(i)) << " | " << s.collisions.by_type[i] << " |\n";
+    const double c = m.stuck().contact_s()[i];
+    if (static_cast<CollisionType>(i) != CollisionType::kOther) contact_total += c;
+    o << "| " << collision_type_name(static_cast<CollisionType>(i)) << " | " << s.collisions.by_type[i] << " | "
+      << num(c, 1) << " |\n";
   }
-  o << "| **total (involving a robot)** | " << s.collisions.total() << " |\n\n";
+  o << "| **total (involving a robot)** | " << s.collisions.total() << " | " << num(contact_total, 1) << " |\n\n";
+  o << "A robot is *wedged* while, over a 10 s window, it stays within 0.3 m, online and not holding at a "
+       "standoff (claim mode stop with a target). " << m.stuck().wedged_robots() << " robot"
+    << (m.stuck().wedged_robots() == 1 ? " was" : "s were") << " wedged at least once.\n\n";
+  if (m.stuck().wedged_robots() > 0) {
+    o << "| robot | wedged (s) | stretches | first from (s) |\n|---|---|---|---|\n";
+    for (const auto& [id, r] : m.stuck().robots()) {
+      if (r.wedged_s <= 0.0) continue;
+      o << "| " << id << " | " << num(r.wedged_s, 1) << " | " << r.episodes << " | " << num(r.first_wedged_s, 1) << " |\n";
+    }
+    o << "\n";
+  }
+  o << plot_if(ctx, "stuck.png", "contact time per type and each robot's wedged stretches");
   if (!s.collisions.episodes.empty()) {
     o << "| # | bodies | type | from (s) | to (s) |\n|---|---|---|---|---|\n";
     std::size_t k = 0;
@@ -348,8 +393,27 @@ void section_collisions(std::ostringstream& o, const RunSummary& s) {
   o << "\n";
 }
 
-void section_processes(std::ostringstream& o, const RunSummary& s) {
+void section_processes(std::ostringstream& o, const RunSummary& s, const RunMetrics& m) {
   o << "## Robot processes\n\n";
+  const auto counts = m.claim_counts().per_robot();
+  o << "Claims: published is counted from each session's claim sequence numbers (highest + 1), received is what "
+       "the monitor credited.\n\n| robot | claims published | received | missed |\n|---|---|---|---|\n";
+  for (const auto& [id, c] : counts) {
+    o << "| " << id << " | " << c.published << " | " << c.received << " | "
+      << (c.missed() > 0 ? "**" + std::to_string(c.missed()) + "**" : std::string("0")) << " |\n";
+  }
+  const ClaimCounts total = m.claim_counts().total();
+  o << "| all | " << total.published << " | " << total.received << " | " << total.missed() << " |\n\n";
+  if (m.claim_counts().refused_total() > 0) {
+    o << "Claims refused (not from the participant that owns the robot's presence, or out of bounds):\n\n"
+         "| reason | claims |\n|---|---|\n";
+    for (const auto& [reason, n] : m.claim_counts().refused_by_reason()) o << "| " << md_escape(reason) << " | " << n << " |\n";
+    o << "\n| robot id claimed | refused |\n|---|---|\n";
+    for (const auto& [id, n] : m.claim_counts().refused_by_robot()) o << "| " << id << " | " << n << " |\n";
+    o << "\n";
+  } else {
+    o << "No claim was refused.\n\n";
+  }
   o << "| robot | online at end | sessions | frames published | answered | dropped | late | rejected | clamped | "
        "watchdog frames | latency p50 / p99 (ms) | claims | modes |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [id, r] : s.robots) {
@@ -390,6 +454,11 @@ void section_events(std::ostringstream& o, const RunSummary& s, const RunMetrics
 std::string report_markdown(const RunSummary& s, const RunMetrics& m, const ReportContext& ctx) {
   std::ostringstream o;
   o << "# picket run report: " << s.scenario << "\n\n";
+  if (ctx.partial) {
+    o << "**Partial report**: written while the run was going (sim time " << num(s.last_t_s, 1)
+      << " s); the monitor has not written its end. If it stays like this, the monitor was stopped or killed "
+         "before the run ended.\n\n";
+  }
   section_summary(o, s, m, ctx);
   o << plot_if(ctx, "trajectories.png", "top-down trajectories: arena, obstacles, robots' and intruders' paths");
   if (ctx.plots.empty()) o << "*No plots: " << (ctx.plot_note.empty() ? "the plot script wrote none" : ctx.plot_note) << ".*\n\n";
@@ -397,12 +466,13 @@ std::string report_markdown(const RunSummary& s, const RunMetrics& m, const Repo
   if (ctx.video_file) o << "Top-down video: [" << *ctx.video_file << "](" << *ctx.video_file << ")";
   else o << "No video";
   o << (ctx.video_note.empty() ? "" : " (" + ctx.video_note + ")") << ".\n\n";
+  if (!ctx.mask_note.empty()) o << "Mask tiles: " << md_escape(ctx.mask_note) << ".\n\n";
   section_table1(o, s, m, ctx);
   section_tables23(o, s, m);
   section_table4(o, s, ctx);
-  section_coverage(o, s, ctx);
-  section_collisions(o, s);
-  section_processes(o, s);
+  section_coverage(o, s, m, ctx);
+  section_collisions(o, s, m, ctx);
+  section_processes(o, s, m);
   section_events(o, s, m);
   o << "## How these are measured\n\n"
        "All from ground truth (sim/truth), never from what the robots say about themselves, except where a "

@@ -9,6 +9,7 @@
 #include <deque>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -16,7 +17,12 @@
 #include <utility>
 #include <vector>
 
+#include "picket/monitor/attribution.hpp"
+#include "picket/monitor/claim_count_metric.hpp"
+#include "picket/monitor/coverage_metric.hpp"
 #include "picket/monitor/floor_geometry.hpp"
+#include "picket/monitor/metric.hpp"
+#include "picket/monitor/stuck_metric.hpp"
 #include "picket/monitor/truth_frame.hpp"
 #include "picket/scenario/scenario.hpp"
 
@@ -143,6 +149,7 @@ struct SelectionCounts {
   std::size_t contested{0};           // compared claims with two or more intruders truly in view
   std::size_t contested_agreeing{0};  // ... agreeing
   std::size_t unmatched{0};           // claims whose truth frame never arrived (or came too late)
+  std::size_t unattributed{0};        // claims whose target matches no intruder body of its class
   double fraction() const { return ratio(agreeing, compared); }
   double strict_fraction() const { return ratio(strict_agreeing, compared); }
   double contested_fraction() const { return ratio(contested_agreeing, contested); }
@@ -262,6 +269,8 @@ class RunMetrics {
   void add_claim(const ClaimSample& claim);
   // Adds one simulator event.
   void add_event(const EventSample& event);
+  // Counts a claim the monitor refused to credit (forged, or out of bounds), by reason.
+  void add_refused_claim(std::uint32_t robot_id, const std::string& reason);
 
   // Everything, summarised.
   RunSummary summary() const;
@@ -288,6 +297,12 @@ class RunMetrics {
   const std::map<std::string, BodySeries>& body_series() const { return body_series_; }
   const CoverageSeries& coverage_series() const { return coverage_; }
   const std::vector<EventSample>& events() const { return events_; }
+
+  // the per-metric accumulators, in registration order (metrics.json asks each for its keys)
+  const std::vector<std::unique_ptr<Metric>>& metrics() const { return metrics_; }
+  const ClaimCountMetric& claim_counts() const { return *claim_count_; }
+  const CoverageMetric& coverage() const { return *coverage_metric_; }
+  const StuckMetric& stuck() const { return *stuck_; }
 
  private:
   struct Pair {
@@ -354,6 +369,13 @@ class RunMetrics {
 
   std::vector<EventSample> events_;
   std::map<std::string, std::size_t> event_counts_;
+
+  IntruderClasses classes_;
+  std::vector<std::unique_ptr<Metric>> metrics_;
+  ClaimCountMetric* claim_count_{nullptr};
+  CoverageMetric* coverage_metric_{nullptr};
+  StuckMetric* stuck_{nullptr};
+  void register_metrics();
 };
 
 // Samples one robot's passage series at `count` evenly spaced instants of its time in the passage

@@ -22,11 +22,14 @@ struct ReportContext {
   std::string plot_note;                 // why there are no plots (empty when there are)
   std::optional<std::string> video_file;  // the video's file name in RUN_DIR, if one was written
   std::string video_note;                // a word on the video (frames, codec, or why none)
+  bool partial{false};                   // the run is still going, or the monitor was stopped before its end
+  std::string mask_note;                 // what the video's mask tiles show
 };
 
 // metrics.json: collisions, coverage, rtf, latency_ms, centering, selection_agreement, follow,
 // first_detection_s, frames_dropped, min_clearance_m, events, ... Unknown numbers are left out.
-nlohmann::json metrics_json(const RunSummary& summary, const RunMetrics& metrics);
+// `partial`: the run is not over (or the monitor was stopped before writing its end).
+nlohmann::json metrics_json(const RunSummary& summary, const RunMetrics& metrics, bool partial = false);
 
 // timeseries.json: the arena, each robot's track, clearance, passage sides and follow distances,
 // intruder tracks, coverage over time and the events (unknown numbers are null).
@@ -39,7 +42,11 @@ std::string report_markdown(const RunSummary& summary, const RunMetrics& metrics
 // std::runtime_error naming the path when it cannot.
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 
-// Writes metrics.json and timeseries.json into `run_dir` (created if missing).
+// Writes metrics.json alone into `run_dir` (atomically), marked partial or not.
+void write_metrics_file(const std::filesystem::path& run_dir, const RunSummary& summary, const RunMetrics& metrics,
+                        bool partial);
+
+// Writes metrics.json (final) and timeseries.json into `run_dir` (created if missing).
 void write_data_files(const std::filesystem::path& run_dir, const RunSummary& summary, const RunMetrics& metrics);
 
 // Writes report.md into `run_dir`.

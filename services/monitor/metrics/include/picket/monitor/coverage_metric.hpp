@@ -1,0 +1,84 @@
+// coverage as CMOMMT means it, per intruder and mean: in_view (truth pixels in some camera), detected
+// (some live robot's current claim has a sighting attributed to that body), followed (some live
+// robot's current claim has that body as its target) and all_followed (every intruder followed at
+// once). A frame is settled a few frames after its truth, when the claims deciding on it are in.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "picket/monitor/attribution.hpp"
+#include "picket/monitor/metric.hpp"
+
+namespace picket::monitor {
+
+struct CoverageSettings {
+  std::uint32_t min_visible_pixels{6};   // in_view from this many truth pixels
+  std::uint64_t claim_stale_frames{16};  // a claim counts for this many frames after its own
+  std::uint64_t settle_frames{32};       // frames waited for late claims before a frame is counted
+  double camera_forward_m{0.05};         // camera ahead of the robot origin
+};
+
+struct IntruderCoverage {
+  std::size_t in_view_frames{0};
+  std::size_t detected_frames{0};
+  std::size_t followed_frames{0};
+  std::optional<double> first_in_view_s;   // first frame with truth pixels
+  std::optional<double> first_detected_s;  // first frame some robot's claim saw it
+  std::optional<double> first_followed_s;  // first frame some robot claimed it
+};
+
+struct CoverageSummary {
+  std::size_t frames{0};                             // frames counted
+  std::size_t all_followed_frames{0};                // frames with every intruder followed
+  std::map<std::string, IntruderCoverage> intruders;  // per intruder body
+  double fraction(std::size_t n) const { return frames == 0 ? kNaN : static_cast<double>(n) / static_cast<double>(frames); }
+  // mean over intruders of in_view / detected / followed fractions (NaN without intruders or frames)
+  double mean_in_view() const;
+  double mean_detected() const;
+  double mean_followed() const;
+  double all_followed() const { return fraction(all_followed_frames); }
+};
+
+class CoverageMetric : public Metric {
+ public:
+  CoverageMetric(const scenario::Scenario& scenario, const CoverageSettings& settings);
+  void add_truth(const TruthFrame& frame) override;
+  void add_matched_claim(const ClaimSample& claim, const TruthFrame& truth) override;
+  void to_json(nlohmann::json& out) const override;
+
+  // everything so far, the unsettled frames included
+  CoverageSummary summary() const;
+  // per settled frame: time, mean detected and mean followed so far, all_followed so far
+  const std::vector<std::array<double, 4>>& series() const { return series_; }
+
+ private:
+  struct Pending {
+    std::uint64_t frame{0};
+    double t_s{0.0};
+    std::set<std::string> in_view;
+    std::set<std::uint32_t> offline;  // robots the sim calls offline in this frame
+  };
+  struct Attributed {
+    std::uint64_t frame{0};
+    std::optional<std::string> target;
+    std::vector<std::string> sighted;
+  };
+  void settle(const Pending& p, CoverageSummary& into) const;
+  void prune_claims();
+
+  CoverageSettings settings_;
+  IntruderClasses classes_;
+  std::vector<std::string> names_;
+  std::deque<Pending> pending_;
+  std::map<std::uint32_t, std::deque<Attributed>> claims_;  // per robot, by frame
+  CoverageSummary settled_;
+  std::vector<std::array<double, 4>> series_;
+};
+
+}  // namespace picket::monitor

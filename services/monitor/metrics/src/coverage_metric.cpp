@@ -1,0 +1,152 @@
+#include "picket/monitor/coverage_metric.hpp"
+
+#include <algorithm>
+
+namespace picket::monitor {
+namespace {
+
+template <class Member>
+double mean_of(const CoverageSummary& s, Member member) {
+  if (s.intruders.empty() || s.frames == 0) return kNaN;
+  double sum = 0.0;
+  for (const auto& [name, c] : s.intruders) sum += s.fraction(c.*member);
+  return sum / static_cast<double>(s.intruders.size());
+}
+
+}  // namespace
+
+double CoverageSummary::mean_in_view() const { return mean_of(*this, &IntruderCoverage::in_view_frames); }
+double CoverageSummary::mean_detected() const { return mean_of(*this, &IntruderCoverage::detected_frames); }
+double CoverageSummary::mean_followed() const { return mean_of(*this, &IntruderCoverage::followed_frames); }
+
+CoverageMetric::CoverageMetric(const scenario::Scenario& sc, const CoverageSettings& settings)
+    : settings_(settings), classes_(sc) {
+  for (const auto& i : sc.intruders) {
+    names_.push_back(i.name);
+    settled_.intruders[i.name];
+  }
+}
+
+void CoverageMetric::add_truth(const TruthFrame& t) {
+  Pending p;
+  p.frame = t.frame;
+  p.t_s = t.t_s;
+  for (const auto& b : t.bodies) {
+    if (b.kind == BodyKind::kIntruder && !settled_.intruders.contains(b.name)) {
+      names_.push_back(b.name);  // one the scenario did not name: counted from now on, zero before
+      settled_.intruders[b.name];
+    }
+  }
+  for (const auto& v : t.views) {
+    if (v.pixels >= settings_.min_visible_pixels) p.in_view.insert(v.intruder);
+  }
+  for (const auto& r : t.robots) {
+    if (!r.online) p.offline.insert(r.robot_id);
+  }
+  pending_.push_back(std::move(p));
+  while (!pending_.empty() && pending_.front().frame + settings_.settle_frames <= t.frame) {
+    settle(pending_.front(), settled_);
+    series_.push_back({pending_.front().t_s, settled_.mean_detected(), settled_.mean_followed(), settled_.all_followed()});
+    pending_.pop_front();
+  }
+  prune_claims();
+}
+
+void CoverageMetric::add_matched_claim(const ClaimSample& c, const TruthFrame& truth) {
+  const AttributedClaim a = attribute_claim(classes_, truth, c, settings_.camera_forward_m);
+  auto& list = claims_[c.robot_id];
+  Attributed entry{c.frame, a.target, a.sighted};
+  const auto at = std::upper_bound(list.begin(), list.end(), c.frame,
+                                   [](std::uint64_t f, const Attributed& x) { return f < x.frame; });
+  list.insert(at, std::move(entry));
+}
+
+void CoverageMetric::prune_claims() {
+  if (pending_.empty()) return;
+  const std::uint64_t oldest = pending_.front().frame;
+  for (auto& [id, list] : claims_) {
+    // keep the newest claim at or before the oldest unsettled frame: it may still count for it
+    while (list.size() > 1 && list[1].frame <= oldest) list.pop_front();
+  }
+}
+
+void CoverageMetric::settle(const Pending& p, CoverageSummary& into) const {
+  ++into.frames;
+  std::set<std::string> detected;
+  std::set<std::string> followed;
+  for (const auto& [id, list] : claims_) {
+    if (p.offline.contains(id)) continue;
+    // this robot's newest claim at or before the frame, if still fresh
+    const auto after = std::upper_bound(list.begin(), list.end(), p.frame,
+                                        [](std::uint64_t f, const Attributed& x) { return f < x.frame; });
+    if (after == list.begin()) continue;
+    const Attributed& c = *std::prev(after);
+    if (c.frame + settings_.claim_stale_frames < p.frame) continue;
+    detected.insert(c.sighted.begin(), c.sighted.end());
+    if (c.target) followed.insert(*c.target);
+  }
+  bool all = !names_.empty();
+  for (const auto& name : names_) {
+    IntruderCoverage& ic = into.intruders[name];
+    if (p.in_view.contains(name)) {
+      ++ic.in_view_frames;
+      if (!ic.first_in_view_s) ic.first_in_view_s = p.t_s;
+    }
+    if (detected.contains(name)) {
+      ++ic.detected_frames;
+      if (!ic.first_detected_s) ic.first_detected_s = p.t_s;
+    }
+    if (followed.contains(name)) {
+      ++ic.followed_frames;
+      if (!ic.first_followed_s) ic.first_followed_s = p.t_s;
+    } else {
+      all = false;
+    }
+  }
+  if (all) ++into.all_followed_frames;
+}
+
+CoverageSummary CoverageMetric::summary() const {
+  CoverageSummary s = settled_;
+  for (const auto& p : pending_) settle(p, s);
+  return s;
+}
+
+void CoverageMetric::to_json(nlohmann::json& out) const {
+  const CoverageSummary s = summary();
+  auto put = [](nlohmann::json& o, const char* key, double v) {
+    if (std::isfinite(v)) o[key] = v;
+  };
+  auto put_opt = [](nlohmann::json& o, const std::string& key, const std::optional<double>& v) {
+    if (v) o[key] = *v;
+  };
+  nlohmann::json& cov = out["coverage"];
+  cov["frames"] = s.frames;
+  cov["in_view_is"] = "truth pixels: at least min_visible_pixels of the intruder in some robot's camera image";
+  nlohmann::json per = nlohmann::json::object();
+  nlohmann::json first_detected = nlohmann::json::object();
+  for (const auto& [name, c] : s.intruders) {
+    nlohmann::json o = {{"in_view_frames", c.in_view_frames},
+                        {"detected_frames", c.detected_frames},
+                        {"followed_frames", c.followed_frames}};
+    put(o, "in_view", s.fraction(c.in_view_frames));
+    put(o, "detected", s.fraction(c.detected_frames));
+    put(o, "followed", s.fraction(c.followed_frames));
+    put_opt(o, "first_in_view_s", c.first_in_view_s);
+    put_opt(o, "first_detected_s", c.first_detected_s);
+    put_opt(o, "first_followed_s", c.first_followed_s);
+    per[name] = o;
+    put_opt(first_detected, name, c.first_detected_s);
+  }
+  cov["per_intruder"] = per;
+  nlohmann::json mean = nlohmann::json::object();
+  put(mean, "in_view", s.mean_in_view());
+  put(mean, "detected", s.mean_detected());
+  put(mean, "followed", s.mean_followed());
+  cov["means"] = mean;
+  put(cov, "all_followed", s.all_followed());
+  cov["all_followed_frames"] = s.all_followed_frames;
+  out["first_detection_s"] = first_detected;
+}
+
+}  // namespace picket::monitor
