@@ -9,4 +9,4 @@ picket_add_test(NAME test_wire_processes SOURCES test_wire_processes.cpp
 target_include_directories(test_wire_processes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(test_wire_processes picket-wire-probe)
 
-picket_add_parts(sim robot fleet)
+picket_add_parts(sim robot fleet monitor)

@@ -1,0 +1,8 @@
+# picket-monitor on real runs: real sim, real robots (or the responder), real DDS on loopback
+if(NOT TARGET picket-sim OR NOT TARGET picket-robot OR NOT TARGET picket-monitor OR NOT TARGET picket-responder)
+  return()
+endif()
+picket_add_test(NAME test_monitor_runs SOURCES test_monitor_runs.cpp ../sim/sim_harness.cpp
+  LIBS picket_wire picket_test_support nlohmann_json::nlohmann_json LABELS integration SERIAL)
+target_include_directories(test_monitor_runs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../sim)
+add_dependencies(test_monitor_runs picket-sim picket-robot picket-monitor picket-responder)
