@@ -66,7 +66,7 @@ int check_scenario(const std::string& file, int wanted) {
                    {"robots", ids},
                    {"spawn_points", scenario.spawn_points.size()},
                    {"capacity", capacity},
-                   {"area", {area.min_x_m, area.min_y_m, area.max_x_m, area.max_y_m}},
+                   {"area", {area.lower.x_m, area.lower.y_m, area.upper.x_m, area.upper.y_m}},
                    {"max_speed_m_s", scenario.physics.max_wheel_speed_rad_s * picket::scenario::kPioneerWheelRadius_m},
                    {"watchdog_s", scenario.physics.watchdog_s}});
   } catch (const picket::scenario::ScenarioError& e) {
