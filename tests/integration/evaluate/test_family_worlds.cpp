@@ -125,8 +125,8 @@ TEST_CASE("every scripted path in every family world stays clear of the static b
           Vec2 end = start;
           for (double d = 0.0; d <= run; d += kStep_m) {
             const Vec2 p{start.x_m + d * std::cos(heading), start.y_m + d * std::sin(heading)};
-            if (p.x_m - radius < inner.min_x_m || p.x_m + radius > inner.max_x_m || p.y_m - radius < inner.min_y_m ||
-                p.y_m + radius > inner.max_y_m) {
+            if (p.x_m - radius < inner.lower.x_m || p.x_m + radius > inner.upper.x_m || p.y_m - radius < inner.lower.y_m ||
+                p.y_m + radius > inner.upper.y_m) {
               break;
             }
             end = p;
