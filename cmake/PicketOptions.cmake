@@ -7,6 +7,13 @@ target_compile_options(picket_flags INTERFACE
 if(PICKET_WERROR)
   target_compile_options(picket_flags INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-Werror>)
 endif()
+# gcc 12 at -O3 reports -Wrestrict inside libstdc++'s own std::string copies (char_traits.h memcpy: GCC bug
+# 105329, a false positive in every translation unit that concatenates strings), so Release would fail under
+# -Werror for code that is correct; the warning stays on for every other compiler and version
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(picket_flags INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-Wno-restrict>)
+endif()
 if(PICKET_SANITIZE)
   target_compile_options(picket_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)
