@@ -57,7 +57,8 @@ def save_procs(run, procs):
 
 
 def proc_state(pid, binary_name):
-    """running | stopped | zombie | dead; a pid reused by another program counts as dead"""
+    """running | stopped | dead; a pid reused by another program counts as dead, and so does a zombie (it has
+    exited; only its parent, often an init that does not reap, as in containers, still holds its entry)"""
     try:
         with open(f"/proc/{pid}/stat") as f:
             stat = f.read()
@@ -67,7 +68,7 @@ def proc_state(pid, binary_name):
         return "dead"
     state = stat[stat.rindex(")") + 2]
     if state in "ZX":
-        return "zombie" if state == "Z" else "dead"
+        return "dead"
     if os.path.basename(cmdline) != binary_name:
         return "dead"
     return "stopped" if state in "Tt" else "running"

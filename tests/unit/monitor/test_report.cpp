@@ -165,7 +165,7 @@ TEST_CASE("files are written through a rename, status.json carries the live fiel
 
 // hidden from discovery: ctest runs it as monitor_plot_script, where exit code 77 is a skip
 TEST_CASE("scripts/plot_run.py draws the plots from a run folder", "[monitor][report][.][plots]") {
-  if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+  if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1 || /usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
     std::fprintf(stderr, "skipped: python3 with matplotlib is not available\n");
     std::exit(77);  // a ctest skip (SKIP_RETURN_CODE 77), never a silent pass
   }
