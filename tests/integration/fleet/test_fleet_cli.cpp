@@ -182,19 +182,20 @@ TEST_CASE("a short lockstep run writes every report file, and its metrics agree 
   REQUIRE(rc == 0);
   const std::string run = current_run(runs);
   const json procs = read_json(run + "/procs.json");
+  // the monitor writes a partial report.md while the run goes on and finishes its plots after the final
+  // one: the run is over when it exits; keep reading the truth meanwhile
+  int monitor_pid = 0;
+  for (const auto& p : procs["processes"]) {
+    if (p["kind"] == "monitor") monitor_pid = p["pid"].get<int>();
+  }
+  REQUIRE(monitor_pid > 0);
   const auto deadline = std::chrono::steady_clock::now() + 240s;
-  struct stat sb {};
-  while (std::chrono::steady_clock::now() < deadline && ::stat((run + "/report.md").c_str(), &sb) != 0) {
+  while (std::chrono::steady_clock::now() < deadline && alive(monitor_pid)) {
     obs.poll();
     std::this_thread::sleep_for(20ms);
   }
-  obs.poll();
-  // the monitor finishes its plots after report.md: wait for it to exit
-  for (const auto& p : procs["processes"]) {
-    if (p["kind"] == "monitor") {
-      for (int i = 0; i < 600 && alive(p["pid"].get<int>()); ++i) std::this_thread::sleep_for(100ms);
-    }
-  }
+  for (int i = 0; i < 20; ++i) obs.poll();
+  struct stat sb {};
   for (const char* f : {"metrics.json", "report.md", "timeseries.json", "topdown.mp4", "trajectories.png",
                         "coverage.png", "follow_distance.png", "centering_robot_1.png"}) {
     INFO(f);
