@@ -14,11 +14,12 @@ from . import checks, fleet, netns
 from .health import log_size, read_status, sim_time_now, wait_healthy
 from .runs import (BINARIES, BIN, LIVE, ROOT, RUNS, UserError, binary, current_run, failure_reason,
                    live_records, load_procs, log_event, newest, proc_state, save_procs, send, state_of, stop)
+from .fleet import secure_module
 
 USAGE = """picket: the fleet command line.
 
   picket up [--scenario S] [--robots N] [--clock realtime|lockstep] [--policy P] [--config F]
-            [--duration S] [--rtf R] [--netns]
+            [--duration S] [--rtf R] [--netns] [--secure [--protection encrypt|sign|none]]
   picket status | add [--id N] [--pose x,y,yaw] | kill ID [--signal S] | pause ID | resume ID
   picket logs ID | down [--force] | demo [--fast] | sim restart | fault ... | nemesis --seed S --minutes M
 
@@ -68,8 +69,35 @@ def tags_in_use_locally(tag):
     return out
 
 
+FLEET_BINARIES = BINARIES + ("picket-bridge", "picket-teleop", "picket-secure-probe")
+
+
+def tag_users(tag):
+    """pids of picket processes of this user whose environment carries PICKET_DDS_TAG=tag, whatever run
+    folder or runs dir started them, secure fleets included (their traffic is invisible to a probe without
+    the fleet's certificate); other users' environments are not readable and are not seen here"""
+    want = b"PICKET_DDS_TAG=" + tag.encode()
+    out = []
+    for d in os.listdir("/proc"):
+        if not d.isdigit() or int(d) == os.getpid():
+            continue
+        try:
+            with open(f"/proc/{d}/cmdline", "rb") as f:
+                prog = os.path.basename(f.read().split(b"\0")[0].decode(errors="replace"))
+            if prog not in FLEET_BINARIES or proc_state(int(d), prog) == "dead":
+                continue
+            with open(f"/proc/{d}/environ", "rb") as f:
+                env = f.read().split(b"\0")
+        except OSError:
+            continue
+        if want in env:
+            out.append((int(d), prog))
+    return out
+
+
 def check_tag_free(tag):
-    """refuses a tag a live fleet uses: one of ours (procs.json) or any sim publishing truth with it"""
+    """refuses a tag a live fleet uses: one of ours (procs.json under this runs dir), a picket process of
+    this user carrying it (any runs dir, secure or not), or any plain sim publishing truth with it"""
     local = tags_in_use_locally(tag)
     if local:
         raise UserError(f"PICKET_DDS_TAG={tag} is in use by the fleet in {local[0]}; pick another tag "
@@ -81,6 +109,12 @@ def check_tag_free(tag):
     if p.returncode == 0:
         raise UserError(f"PICKET_DDS_TAG={tag} is in use: a simulator is publishing sim/truth on it "
                         "(another fleet); pick another tag")
+    # a secure fleet's truth is invisible to that probe (no certificate): its processes are not
+    users = tag_users(tag)
+    if users:
+        pid, prog = users[0]
+        raise UserError(f"PICKET_DDS_TAG={tag} is in use by {prog} (pid {pid}) of another fleet; pick another "
+                        "tag (or unset it: each fleet gets its own)")
 
 
 def cmd_up(args, quiet=False):
@@ -106,6 +140,19 @@ def cmd_up(args, quiet=False):
     explicit_tag = os.environ.get("PICKET_DDS_TAG")
     if explicit_tag:
         check_tag_free(explicit_tag)
+    protection = getattr(args, "protection", None)
+    secure = bool(getattr(args, "secure", False))
+    if protection is not None and not secure:
+        raise UserError("--protection needs --secure")
+    if secure:
+        sec = secure_module()
+        protection = protection or "encrypt"
+        try:
+            sec.check_domain(os.environ.get("PICKET_DDS_DOMAIN") or 0)
+        except sec.SecureError as e:
+            raise UserError(f"--secure: {e}") from None
+        if not shutil.which("openssl"):
+            raise UserError("--secure needs openssl (Debian package 'openssl'; scripts/setup installs it)")
 
     # ---- the run folder, the network, the processes
     name = info["name"]
@@ -133,8 +180,17 @@ def cmd_up(args, quiet=False):
                       "dds_tag": explicit_tag or f"picket-{stamp}-{os.getpid()}",
                       "duration": args.duration, "robots": ids, "sim_argv": sim_argv,
                       "area": info.get("area"), "max_speed_m_s": info.get("max_speed_m_s"),
-                      "watchdog_s": info.get("watchdog_s"), "net": None},
+                      "watchdog_s": info.get("watchdog_s"), "net": None,
+                      # DDS Security: every process runs with its own identity and permissions from
+                      # security/ (scripts/picket_secure.py); None: a plain fleet (identity by writer only)
+                      "secure": ({"protection": protection, "dir": os.path.join(run, "security")}
+                                 if secure else None)},
              "processes": []}
+    if secure:
+        try:
+            sec.prepare(run, ids, protection)
+        except sec.SecureError as e:
+            raise UserError(f"--secure: {e}", 1) from None
     save_procs(run, procs)
     link = os.path.join(RUNS, "current")
     if os.path.islink(link) or os.path.exists(link):
@@ -162,6 +218,8 @@ def cmd_up(args, quiet=False):
         raise UserError(f"the fleet did not come up: {why}; stopped everything it started "
                         f"(logs in {os.path.join(run, 'logs')})", 1)
     where = f" in network namespaces pk{short}-* ({procs['meta']['net']['net']}.0.0/16)" if args.netns else ""
+    if secure:
+        where += f"; DDS Security on (topics {protection}, an identity per process in {run}/security)"
     if not quiet:
         print(f"picket: fleet up in {run}: sim, monitor and {len(ids)} robots {ids} ({args.clock} clock, "
               f"policy {args.policy}{', config ' + config if config else ''}){where}; every robot answering")
@@ -189,6 +247,7 @@ def cmd_status(args):
     sims = sum(1 for p in procs["processes"] if p["kind"] == "sim")
     print(f"run {run}  scenario {os.path.basename(meta['scenario'])}  clock {meta['clock']}  policy "
           f"{meta['policy']}" + (f"  netns {meta['net']['net']}.0.0/16" if meta.get("net") else "") +
+          (f"  secure ({meta['secure']['protection']})" if meta.get("secure") else "") +
           (f"  sim restarted {sims - 1}x (world restarted each time)" if sims > 1 else ""))
     if status:
         print(f"sim time {status.get('sim_time_s', 0):.1f} s  rtf {status.get('rtf', 0):.2f}  "
@@ -475,6 +534,10 @@ def main(argv):
             p.add_argument("--clock", choices=["realtime", "lockstep"], default="realtime")
             p.add_argument("--rtf", type=float, help="realtime clock: run this many times faster")
             p.add_argument("--netns", action="store_true", help="every process in its own network namespace (root)")
+            p.add_argument("--secure", action="store_true",
+                           help="DDS Security: a fleet authority, an identity and permissions per process")
+            p.add_argument("--protection", choices=["encrypt", "sign", "none"],
+                           help="--secure: what topic data gets (default encrypt)")
         p.add_argument("--policy", default=os.environ.get("PICKET_POLICY", "picket"),
                        help="decision policy of every robot")
         p.add_argument("--config", help="robot config YAML passed to every robot")

@@ -2,6 +2,7 @@
 
 import os
 import signal
+import sys
 import time
 
 from . import netns
@@ -23,6 +24,35 @@ def host_of(procs, host):
     return h["ns"], h["dds_config"]
 
 
+def secure_module():
+    """scripts/picket_secure.py (the fleet's DDS Security material), imported on first use"""
+    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    if here not in sys.path:
+        sys.path.insert(0, here)
+    import picket_secure
+    return picket_secure
+
+
+def dds_config(run, procs, name, host):
+    """(namespace, dds config) process `name` runs with: the host's namespace config with --netns, and on
+    a secure fleet that process's own config (its identity and permissions; a robot without one yet, picket
+    add, gets a new identity from the fleet's authority here). (None, None): the plain loopback config."""
+    ns, cfg = host_of(procs, host)
+    if not procs["meta"].get("secure"):
+        return ns, cfg
+    sec = secure_module()
+    try:
+        if name.startswith("robot-"):
+            mine = sec.add_robot(run, int(name[len("robot-"):]))
+        else:
+            mine = sec.configs(run).get(name)
+            if mine is None:
+                raise UserError(f"secure fleet: no identity for '{name}' in {sec.security_dir(run)}")
+        return ns, (sec.config_from(run, name, cfg) if cfg else mine)
+    except sec.SecureError as e:
+        raise UserError(f"secure fleet: {e}", 1) from None
+
+
 def robot_argv(meta, robot_id, pose=None):
     argv = [binary("picket-robot"), "--id", str(robot_id), "--policy", meta["policy"]]
     if meta.get("config"):
@@ -37,26 +67,26 @@ def start_robot(run, procs, robot_id, argv=None, pose=None):
     if net and f"r{robot_id}" not in net["hosts"]:
         netns.add_host(run, net, f"r{robot_id}")
         save_procs(run, procs)
-    ns, cfg = host_of(procs, f"r{robot_id}")
+    ns, cfg = dds_config(run, procs, f"robot-{robot_id}", f"r{robot_id}")
     return start_process(run, procs, f"robot-{robot_id}", argv or robot_argv(procs["meta"], robot_id, pose),
                          "robot", robot_id, ns, cfg)
 
 
 def start_sim(run, procs):
-    ns, cfg = host_of(procs, "sim")
+    ns, cfg = dds_config(run, procs, "sim", "sim")
     return start_process(run, procs, "sim", procs["meta"]["sim_argv"], "sim", None, ns, cfg)
 
 
 def start_recorder(run, procs):
     """the fleet's truth record (truth.jsonl), beside the sim so no fault cuts it off"""
-    ns, cfg = host_of(procs, "sim")
+    ns, cfg = dds_config(run, procs, "recorder", "sim")
     return start_process(run, procs, "recorder", [binary("picket-probe"), "truth", "--seconds", "0", "--out",
                                                    os.path.join(run, "truth.jsonl")], "recorder", None, ns, cfg)
 
 
 def start_monitor(run, procs):
     meta = procs["meta"]
-    ns, cfg = host_of(procs, "monitor")
+    ns, cfg = dds_config(run, procs, "monitor", "monitor")
     # the fleet decides when the run ends (down, or the sim stopping): a sim paused or restarted by a
     # fault is not the end of the run
     argv = [binary("picket-monitor"), "--scenario", meta["scenario"], "--out", run, "--idle-timeout", "3600"]
@@ -84,7 +114,7 @@ def restart_sim(run, procs, reason):
     argv = list(procs["meta"]["sim_argv"])
     i = argv.index("--wait-truth-readers")
     argv[i + 1] = str(readers)
-    ns, cfg = host_of(procs, "sim")
+    ns, cfg = dds_config(run, procs, "sim", "sim")
     rec = start_process(run, procs, "sim", argv, "sim", None, ns, cfg)
     ids = live_robot_ids(procs)
     watched = [rec] + [r for r in live_records(procs) if r["kind"] == "robot"]

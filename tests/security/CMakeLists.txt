@@ -17,3 +17,19 @@ picket_add_test(NAME test_secure_fleet SOURCES test_secure_fleet.cpp
   LIBS picket_test_support LABELS security SERIAL)
 target_compile_definitions(test_secure_fleet PRIVATE PICKET_SECURE_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/picket_secure.py")
 add_dependencies(test_secure_fleet picket-sim picket-robot picket-secure-probe)
+
+# the robot's frame-source pin (identity by writer for sensor frames), pure
+picket_add_test(NAME test_frame_source SOURCES test_frame_source.cpp LIBS picket_robot_node LABELS "security;unit")
+
+# the same without DDS Security: forged RGB-D frames from a second participant, a restarted sim followed
+picket_add_test(NAME test_forged_frames SOURCES test_forged_frames.cpp ${PROJECT_SOURCE_DIR}/tests/integration/sim/sim_harness.cpp
+  LIBS picket_wire picket_test_support LABELS security SERIAL)
+target_include_directories(test_forged_frames PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration/sim)
+add_dependencies(test_forged_frames picket-sim picket-robot)
+
+# picket up --secure end to end through the fleet CLI (scripts/picket)
+if(TARGET picket-monitor AND TARGET picket-probe)
+  picket_add_test(NAME test_secure_cli SOURCES test_secure_cli.cpp
+    LIBS picket_test_support nlohmann_json::nlohmann_json LABELS "security;integration" SERIAL)
+  add_dependencies(test_secure_cli picket-sim picket-robot picket-monitor picket-probe picket-secure-probe)
+endif()

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "picket/robot/frame_freshness.hpp"
+#include "picket/robot/frame_source.hpp"
 #include "picket/robot/robot_wire.hpp"
 #include "picket/wire/participant.hpp"
 
@@ -19,6 +20,8 @@ namespace picket::robot {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+// how long a robot that got a frame before any sim announced its spawn waits for that announcement
+constexpr auto kAwaitSimTimeout = std::chrono::milliseconds(250);
 
 std::uint64_t new_session() {
   std::random_device rd;
@@ -116,14 +119,86 @@ struct RobotNode::Impl {
     for (const auto& [id, p] : peers) peer_list.push_back(p);
   }
 
-  // events about this process: a refusal ends it
+  // the participant that wrote a sample (nullopt: its writer is no longer matched)
+  template <class T>
+  static std::optional<ParticipantGuid> sender_of(const wire::Reader<T>& reader, const dds_sample_info_t& info) {
+    const auto who = reader.publication_identity(info.publication_handle);
+    if (!who) return std::nullopt;
+    return who->participant;
+  }
+
+  // the pinned sim still has a writer matched by our events or sonar reader (it has not gone away)
+  bool pinned_alive() const {
+    if (!source.sim()) return false;
+    for (dds_instance_handle_t h : events.matched_publications()) {
+      if (auto who = events.publication_identity(h); who && who->participant == *source.sim()) return true;
+    }
+    for (dds_instance_handle_t h : sonar.matched_publications()) {
+      if (auto who = sonar.publication_identity(h); who && who->participant == *source.sim()) return true;
+    }
+    return false;
+  }
+
+  double wall_s() const { return std::chrono::duration<double>(Clock::now() - started).count(); }
+
+  // counts a refused sample; one log line per reason at a bounded rate
+  void refused(SourceRefusal r, const std::optional<ParticipantGuid>& sender, const char* what, std::uint64_t frame) {
+    const auto n = refusal_log.note(r, wall_s());
+    if (!n) return;
+    spdlog::warn("refused {} {} sample(s) ({}; this one frame {} from participant {}; {} refused in all): only the "
+                 "simulator that spawned this robot ({}) is taken", *n, what, source_refusal_name(r), frame,
+                 sender ? wire::guid_text(*sender) : std::string("unknown"), source.refused_total(),
+                 source.sim() ? wire::guid_text(*source.sim()) : std::string("none yet"));
+  }
+
+  // a new simulator session: what the old one said about frames no longer applies
+  void forget_frames() {
+    image = {};
+    has_image = false;
+    image_frame = 0;
+  }
+
+  // events about this process: a refusal ends it; "spawned"/"taken over" pins the sim whose frames count
   std::optional<int> check_events() {
     auto samples = events.take();
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (!samples.info(i).valid_data) continue;
       const picket_msg_SimEvent& e = samples[i];
+      const auto sender = sender_of(events, samples.info(i));
+      const bool mine = e.robot_id == options.robot_id && e.session == session;
+      if (mine && (e.kind == picket_msg_EVENT_SPAWNED || e.kind == picket_msg_EVENT_TAKEN_OVER)) {
+        if (!sender) {
+          refused(*source.judge_frame(std::nullopt), sender, "spawn event", e.frame);  // who wrote it cannot be told
+          continue;
+        }
+        const bool same = source.sim() && *source.sim() == *sender;
+        switch (source.on_spawn_event(*sender, !same && pinned_alive())) {
+          case PinChange::kFirst:
+            spdlog::info("following the simulator participant {}", wire::guid_text(*sender));
+            break;
+          case PinChange::kNewSim:
+            spdlog::info("a new simulator session (participant {}, sim session {}): following it, frame numbers "
+                         "start again", wire::guid_text(*sender), source.sim_sessions());
+            forget_frames();
+            break;
+          case PinChange::kRefused:
+            refused(SourceRefusal::kForeignEvent, sender, "spawn event", e.frame);
+            continue;
+          case PinChange::kSame: break;
+        }
+        freshness.heard(sim_seconds(e.sim_time_ns));
+        spdlog::info("{}", e.detail);
+        continue;
+      }
+      const bool from_sim = sender && source.sim() && *source.sim() == *sender;
+      if (!from_sim) {
+        if (auto why = source.judge_event(sender, pinned_alive())) {
+          refused(*why, sender, "event", e.frame);
+          continue;
+        }
+      }
       freshness.heard(sim_seconds(e.sim_time_ns));
-      if (e.robot_id != options.robot_id || e.session != session) continue;
+      if (!mine) continue;
       if (e.kind == picket_msg_EVENT_DUPLICATE_REFUSED) {
         spdlog::error("the simulator refused this process: {}", e.detail);
         return kExitDuplicate;
@@ -132,21 +207,42 @@ struct RobotNode::Impl {
         spdlog::error("the simulator could not place robot {}: {}", options.robot_id, e.detail);
         return kExitSpawnFailed;
       }
-      if (e.kind == picket_msg_EVENT_SPAWNED || e.kind == picket_msg_EVENT_TAKEN_OVER) {
-        spdlog::info("{}", e.detail);
-      }
     }
     return std::nullopt;
   }
 
-  // keeps the newest RGB-D frame (its loan is held until a newer one arrives)
+  // a frame came before any sim announced this robot's spawn: the announcement (reliable, written before
+  // the first frame) is usually on its way; wait for it a little rather than drop the frame
+  std::optional<int> await_sim() {
+    const auto deadline = Clock::now() + kAwaitSimTimeout;
+    while (!source.sim() && Clock::now() < deadline && !shutdown.requested()) {
+      if (auto code = check_events()) return code;
+      if (!source.sim()) events.wait(DDS_MSECS(10));
+    }
+    return std::nullopt;
+  }
+
+  // a sensor sample from the pinned sim? (counted and logged when not)
+  template <class T>
+  bool admit(const wire::Reader<T>& reader, const dds_sample_info_t& info, const char* what, std::uint64_t frame) {
+    const auto sender = sender_of(reader, info);
+    const auto why = source.judge_frame(sender);
+    if (!why) return true;
+    refused(*why, sender, what, frame);
+    return false;
+  }
+
+  // keeps the newest RGB-D frame from the pinned sim (its loan is held until a newer one arrives)
   void take_rgbd() {
     auto samples = rgbd.take();
+    std::vector<bool> ok(samples.size(), false);
     for (std::size_t i = 0; i < samples.size(); ++i) {
-      if (samples.info(i).valid_data) freshness.heard(sim_seconds(samples[i].sim_time_ns));
+      if (!samples.info(i).valid_data) continue;
+      ok[i] = admit(rgbd, samples.info(i), "rgbd", samples[i].frame);
+      if (ok[i]) freshness.heard(sim_seconds(samples[i].sim_time_ns));
     }
     for (std::size_t i = samples.size(); i-- > 0;) {
-      if (!samples.info(i).valid_data) continue;
+      if (!ok[i]) continue;
       if (!has_image || samples[i].frame >= image_frame) {
         image_frame = samples[i].frame;
         image_index = i;
@@ -216,13 +312,24 @@ struct RobotNode::Impl {
     while (!shutdown.requested()) {
       waitset.wait(DDS_MSECS(100));
       if (auto code = check_events()) return *code;
-      auto samples = sonar.take();
-      for (std::size_t i = 0; i < samples.size(); ++i) {
-        if (samples.info(i).valid_data) freshness.heard(sim_seconds(samples[i].sim_time_ns));
+      if (source.candidate() && source.promote_candidate(pinned_alive())) {
+        spdlog::info("the simulator this robot followed is gone; following participant {}, which announced this "
+                     "robot's spawn meanwhile (sim session {})", wire::guid_text(*source.sim()), source.sim_sessions());
+        forget_frames();
       }
-      // act on the newest scan only: an old frame is not worth answering
-      for (std::size_t i = samples.size(); i-- > 0;) {
+      auto samples = sonar.take();
+      if (!samples.empty() && !source.sim()) {
+        if (auto code = await_sim()) return *code;
+      }
+      std::vector<bool> ok(samples.size(), false);
+      for (std::size_t i = 0; i < samples.size(); ++i) {
         if (!samples.info(i).valid_data) continue;
+        ok[i] = admit(sonar, samples.info(i), "sonar", samples[i].frame);
+        if (ok[i]) freshness.heard(sim_seconds(samples[i].sim_time_ns));
+      }
+      // act on the newest scan of the sim only: an old frame is not worth answering
+      for (std::size_t i = samples.size(); i-- > 0;) {
+        if (!ok[i]) continue;
         if (ever && samples[i].frame == last_answered) break;
         if (failsafe) {
           spdlog::info("sensor frames are back (frame {}); resuming", samples[i].frame);
@@ -245,6 +352,11 @@ struct RobotNode::Impl {
     command(last_answered, 0.0, 0.0);
     spdlog::info("stopping on signal {} after {} frames; sent a zero command", shutdown.signal_number(),
                  frames_answered);
+    if (source.refused_total() > 0) {
+      spdlog::info("samples refused by source: not_the_sim {}, before_sim {}, unknown_writer {}, foreign_event {}",
+                   source.refused(SourceRefusal::kNotTheSim), source.refused(SourceRefusal::kBeforeSim),
+                   source.refused(SourceRefusal::kUnknownWriter), source.refused(SourceRefusal::kForeignEvent));
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     return kExitOk;
   }
@@ -265,6 +377,9 @@ struct RobotNode::Impl {
   wire::Writer<picket_msg_Claim> claims;
   wire::Reader<picket_msg_Claim> fleet_claims;
   FrameFreshness freshness;
+  FrameSource source;
+  RefusalLog refusal_log;
+  Clock::time_point started{Clock::now()};
   bool stale_spell{false};
   std::map<std::uint32_t, PeerClaim> peers;
   std::map<std::uint32_t, std::uint64_t> peer_sessions;
