@@ -27,12 +27,13 @@ const std::string kLoopbackConfig = std::string(PICKET_SOURCE_DIR) + "/idl/cyclo
 
 std::pair<int, std::string> run_cli(const std::string& runs_dir, std::vector<std::string> args) {
   const std::string out = runs_dir + "/cli.out";
+  // a secure fleet's handshakes are slow on a loaded machine: a functional test, not a timing one
   std::vector<std::string> argv{"/usr/bin/env", "PICKET_RUNS_DIR=" + runs_dir,
-                                "PICKET_BUILD_DIR=" + std::string(PICKET_BINARY_DIR), "bash",
+                                "PICKET_BUILD_DIR=" + std::string(PICKET_BINARY_DIR), "PICKET_HEALTH_TIMEOUT=120", "bash",
                                 std::string(PICKET_SOURCE_DIR) + "/scripts/picket"};
   argv.insert(argv.end(), args.begin(), args.end());
   ChildProcess p(argv, out);
-  const auto st = p.wait(180s);
+  const auto st = p.wait(300s);
   return {st.value_or(-1), read_file(out)};
 }
 
@@ -138,6 +139,13 @@ TEST_CASE("picket up --secure: every process has its own identity, add issues on
           "leaves nothing", "[security][fleet][integration]") {
   const std::string runs = make_temp_dir("picket-secure-cli");
   FleetGuard guard{runs};
+  {  // bad combinations are refused before anything starts
+    auto [rc_p, out_p] = run_cli(runs, {"up", "--protection", "sign", "--scenario", "thesis"});
+    CHECK(rc_p == 2);
+    CHECK_THAT(out_p, Catch::Contains("--protection needs --secure"));
+    CHECK(run_cli(runs, {"up", "--secure", "--protection", "cleartext"}).first == 2);
+    CHECK_FALSE(exists(runs + "/current"));
+  }
   auto [rc, out] = run_cli(runs, {"up", "--secure", "--scenario", "thesis", "--duration", "0", "--no-video"});
   INFO(out);
   REQUIRE(rc == 0);
@@ -155,7 +163,7 @@ TEST_CASE("picket up --secure: every process has its own identity, add issues on
     CHECK_THAT(read_file(p["dds_config"].get<std::string>()),
                Catch::Contains("identities/" + name + ".pem") && Catch::Contains("permissions/" + name + ".p7s"));
   }
-  REQUIRE(wait_until([&] { return online(run) == 4; }, 60s));
+  REQUIRE(wait_until([&] { return online(run) == 4; }, 120s));
 
   // picket add: robot 5 gets a new identity from the fleet's authority, exactly its rights, and drives
   auto [rc_add, out_add] = run_cli(runs, {"add"});
