@@ -4,7 +4,7 @@
 
 # the generator's pure parts (rights table, documents, configs, refusals), without openssl
 add_test(NAME picket_secure_script COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_picket_secure.py)
-set_tests_properties(picket_secure_script PROPERTIES LABELS "security;unit")
+set_tests_properties(picket_secure_script PROPERTIES LABELS security)
 
 if(NOT TARGET picket-sim OR NOT TARGET picket-robot)
   return()
@@ -19,7 +19,7 @@ target_compile_definitions(test_secure_fleet PRIVATE PICKET_SECURE_SCRIPT="${PRO
 add_dependencies(test_secure_fleet picket-sim picket-robot picket-secure-probe)
 
 # the robot's frame-source pin (identity by writer for sensor frames), pure
-picket_add_test(NAME test_frame_source SOURCES test_frame_source.cpp LIBS picket_robot_node LABELS "security;unit")
+picket_add_test(NAME test_frame_source SOURCES test_frame_source.cpp LIBS picket_robot_node LABELS security)
 
 # the same without DDS Security: forged RGB-D frames from a second participant, a restarted sim followed
 picket_add_test(NAME test_forged_frames SOURCES test_forged_frames.cpp ${PROJECT_SOURCE_DIR}/tests/integration/sim/sim_harness.cpp
@@ -30,6 +30,6 @@ add_dependencies(test_forged_frames picket-sim picket-robot)
 # picket up --secure end to end through the fleet CLI (scripts/picket)
 if(TARGET picket-monitor AND TARGET picket-probe)
   picket_add_test(NAME test_secure_cli SOURCES test_secure_cli.cpp
-    LIBS picket_test_support nlohmann_json::nlohmann_json LABELS "security;integration" SERIAL)
+    LIBS picket_test_support nlohmann_json::nlohmann_json LABELS security SERIAL)
   add_dependencies(test_secure_cli picket-sim picket-robot picket-monitor picket-probe picket-secure-probe)
 endif()

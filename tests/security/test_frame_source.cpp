@@ -35,7 +35,7 @@ TEST_CASE("frame source: nothing is taken before a sim announces the spawn, then
   CHECK(src.sim_sessions() == 1);
 }
 
-TEST_CASE("frame source: a forger's spawn event cannot replace a live sim; a restarted sim is followed",
+TEST_CASE("frame source: a forger's spawn event cannot replace a live sim, a restarted sim is followed",
           "[security][robot][unit]") {
   FrameSource src;
   const auto sim = guid(1), forger = guid(2), restarted = guid(3);
