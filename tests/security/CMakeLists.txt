@@ -4,7 +4,7 @@
 
 # the generator's pure parts (rights table, documents, configs, refusals), without openssl
 add_test(NAME picket_secure_script COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_picket_secure.py)
-set_tests_properties(picket_secure_script PROPERTIES LABELS security)
+set_tests_properties(picket_secure_script PROPERTIES LABELS "security;unit")
 
 if(NOT TARGET picket-sim OR NOT TARGET picket-robot)
   return()
