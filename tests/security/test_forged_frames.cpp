@@ -1,5 +1,6 @@
 // identity by writer for sensor frames, without DDS Security: a real picket-sim and a real picket-robot;
-// a second participant forges the robot's RGB-D frames (all green, frame 2^62, the current sim time).
+// a second participant forges the robot's RGB-D frames (all green, frame 2^62, the current sim time) and
+// sonar scans (every echo at 5 cm).
 // The robot takes frames only from the sim that announced its spawn: the forgery changes nothing it
 // claims, is counted and logged at a bounded rate; a restarted sim (a new participant) is followed.
 #include <signal.h>
@@ -100,6 +101,21 @@ TEST_CASE("robot: forged RGB-D frames from a second participant change nothing a
   f.intrinsics = {kW, kH, 100.0F, 100.0F, 80.0F, 60.0F, 0.3F, 8.0F};
   f.color = {static_cast<std::uint32_t>(colour.size()), static_cast<std::uint32_t>(colour.size()), colour.data(), false};
   f.depth_mm = {static_cast<std::uint32_t>(depth.size()), static_cast<std::uint32_t>(depth.size()), depth.data(), false};
+  // and its sonar: every echo at 5 cm (a robot that believed it would back away), the same frame number
+  picket::wire::Writer<picket_msg_SonarScan> forged_sonar(forger_participant, picket::wire::sonar_topic(1),
+                                                          picket::wire::Profile::kSensor);
+  picket_msg_SonarScan scan{};
+  scan.robot_id = 1;
+  scan.frame = f.frame;
+  for (float& r : scan.range_m) r = 0.05F;
+  // what robot 1 answers: a command for the forged frame number would mean it acted on a forged scan
+  picket::wire::Reader<picket_msg_WheelCommand> wheels(participant, picket::wire::wheels_topic(1),
+                                                       picket::wire::Profile::kCommand);
+  long forged_answers = 0;
+  auto poll_wheels = [&] {
+    auto w = wheels.take(64);
+    for (std::size_t i = 0; i < w.size(); ++i) forged_answers += w.info(i).valid_data && w[i].answers_frame == f.frame;
+  };
   const long answered_before = answered(obs, 1);
   claims.poll();
   claims.green = 0;
@@ -112,6 +128,11 @@ TEST_CASE("robot: forged RGB-D frames from a second participant change nothing a
     const double now_s = obs.truths().empty() ? 0.0 : obs.truths().back().sim_time_s;
     f.sim_time_ns = static_cast<std::int64_t>((now_s + 0.05) * 1e9);
     written += forger.write(f) ? 1 : 0;
+    if (written % 4 == 0) {
+      scan.sim_time_ns = f.sim_time_ns;
+      forged_sonar.write(scan);
+    }
+    poll_wheels();
     std::this_thread::sleep_for(5ms);
   }
   REQUIRE(written > 500);
@@ -121,13 +142,16 @@ TEST_CASE("robot: forged RGB-D frames from a second participant change nothing a
   INFO("forged frames written " << written << ", claims of robot 1 during the forgery " << claims.claims);
   CHECK(claims.claims > 20);      // the robot kept deciding ...
   CHECK(claims.green == 0);       // ... and never saw the forged green
+  poll_wheels();
+  CHECK(forged_answers == 0);     // nor answered a forged scan
   CHECK(answered(obs, 1) > answered_before + 20);  // and kept answering the sim's frames
   const std::string log = read_file(dir + "/robot.log");
   CHECK_THAT(log, Catch::Contains("rgbd sample(s) (not_the_sim"));
+  CHECK_THAT(log, Catch::Contains("sonar sample(s) (not_the_sim"));
   // bounded: hundreds of forged frames, a few lines
   std::size_t lines = 0;
   for (std::size_t at = log.find("refused"); at != std::string::npos; at = log.find("refused", at + 1)) ++lines;
-  CHECK(lines <= 5);
+  CHECK(lines <= 8);
 
   // the sim restarts (a new participant): the robot follows it and answers its frames
   sim->process().signal(SIGTERM);

@@ -83,10 +83,13 @@ TEST_CASE("frame source: events from others are refused while the pinned sim liv
 
 TEST_CASE("refusal log: the first line at once, then one per period with the count since", "[security][robot][unit]") {
   RefusalLog log(5.0);
-  CHECK(log.note(SourceRefusal::kNotTheSim, 0.0) == 1u);
-  for (int i = 1; i < 100; ++i) CHECK_FALSE(log.note(SourceRefusal::kNotTheSim, i * 0.01).has_value());
-  CHECK(log.note(SourceRefusal::kBeforeSim, 1.0) == 1u);  // reasons are logged apart
-  CHECK_FALSE(log.note(SourceRefusal::kNotTheSim, 4.9).has_value());
-  CHECK(log.note(SourceRefusal::kNotTheSim, 5.0) == 101u);
+  CHECK(log.note(SourceRefusal::kNotTheSim, SampleKind::kRgbd, 0.0) == 1u);
+  for (int i = 1; i < 100; ++i) CHECK_FALSE(log.note(SourceRefusal::kNotTheSim, SampleKind::kRgbd, i * 0.01).has_value());
+  // reasons and kinds of sample are logged apart
+  CHECK(log.note(SourceRefusal::kBeforeSim, SampleKind::kRgbd, 1.0) == 1u);
+  CHECK(log.note(SourceRefusal::kNotTheSim, SampleKind::kSonar, 1.0) == 1u);
+  CHECK_FALSE(log.note(SourceRefusal::kNotTheSim, SampleKind::kRgbd, 4.9).has_value());
+  CHECK(log.note(SourceRefusal::kNotTheSim, SampleKind::kRgbd, 5.0) == 101u);
   CHECK(source_refusal_name(SourceRefusal::kNotTheSim) == "not_the_sim");
+  CHECK(sample_kind_name(SampleKind::kRgbd) == "rgbd");
 }

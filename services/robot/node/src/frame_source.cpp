@@ -69,8 +69,17 @@ std::uint64_t FrameSource::refused_total() const {
   return std::accumulate(refused_.begin(), refused_.end(), std::uint64_t{0});
 }
 
-std::optional<std::uint64_t> RefusalLog::note(SourceRefusal r, double now_s) {
-  const auto i = static_cast<std::size_t>(r);
+std::string_view sample_kind_name(SampleKind k) {
+  switch (k) {
+    case SampleKind::kSonar: return "sonar";
+    case SampleKind::kRgbd: return "rgbd";
+    case SampleKind::kEvent: return "event";
+  }
+  return "?";
+}
+
+std::optional<std::uint64_t> RefusalLog::note(SourceRefusal r, SampleKind kind, double now_s) {
+  const std::size_t i = static_cast<std::size_t>(r) * kSampleKindCount + static_cast<std::size_t>(kind);
   ++pending_[i];
   if (now_s - last_[i] < period_s_) return std::nullopt;
   last_[i] = now_s;

@@ -142,11 +142,12 @@ struct RobotNode::Impl {
   double wall_s() const { return std::chrono::duration<double>(Clock::now() - started).count(); }
 
   // counts a refused sample; one log line per reason at a bounded rate
-  void refused(SourceRefusal r, const std::optional<ParticipantGuid>& sender, const char* what, std::uint64_t frame) {
-    const auto n = refusal_log.note(r, wall_s());
+  void refused(SourceRefusal r, const std::optional<ParticipantGuid>& sender, SampleKind kind, std::uint64_t frame) {
+    const auto n = refusal_log.note(r, kind, wall_s());
     if (!n) return;
     spdlog::warn("refused {} {} sample(s) ({}; this one frame {} from participant {}; {} refused in all): only the "
-                 "simulator that spawned this robot ({}) is taken", *n, what, source_refusal_name(r), frame,
+                 "simulator that spawned this robot ({}) is taken", *n, sample_kind_name(kind),
+                 source_refusal_name(r), frame,
                  sender ? wire::guid_text(*sender) : std::string("unknown"), source.refused_total(),
                  source.sim() ? wire::guid_text(*source.sim()) : std::string("none yet"));
   }
@@ -168,7 +169,7 @@ struct RobotNode::Impl {
       const bool mine = e.robot_id == options.robot_id && e.session == session;
       if (mine && (e.kind == picket_msg_EVENT_SPAWNED || e.kind == picket_msg_EVENT_TAKEN_OVER)) {
         if (!sender) {
-          refused(*source.judge_frame(std::nullopt), sender, "spawn event", e.frame);  // who wrote it cannot be told
+          refused(*source.judge_frame(std::nullopt), sender, SampleKind::kEvent, e.frame);  // who wrote it cannot be told
           continue;
         }
         const bool same = source.sim() && *source.sim() == *sender;
@@ -182,7 +183,7 @@ struct RobotNode::Impl {
             forget_frames();
             break;
           case PinChange::kRefused:
-            refused(SourceRefusal::kForeignEvent, sender, "spawn event", e.frame);
+            refused(SourceRefusal::kForeignEvent, sender, SampleKind::kEvent, e.frame);
             continue;
           case PinChange::kSame: break;
         }
@@ -193,7 +194,7 @@ struct RobotNode::Impl {
       const bool from_sim = sender && source.sim() && *source.sim() == *sender;
       if (!from_sim) {
         if (auto why = source.judge_event(sender, pinned_alive())) {
-          refused(*why, sender, "event", e.frame);
+          refused(*why, sender, SampleKind::kEvent, e.frame);
           continue;
         }
       }
@@ -211,24 +212,33 @@ struct RobotNode::Impl {
     return std::nullopt;
   }
 
-  // a frame came before any sim announced this robot's spawn: the announcement (reliable, written before
-  // the first frame) is usually on its way; wait for it a little rather than drop the frame
-  std::optional<int> await_sim() {
+  // a frame came from another participant than the pinned sim while no sim is pinned or the pinned one is
+  // gone (a first start, a sim restart): the new sim's spawn announcement (reliable, written before its
+  // first frame) is usually on its way; wait for it a little rather than drop the frame
+  std::optional<int> await_sim(const wire::LoanedSamples<picket_msg_SonarScan>& samples) {
+    bool other = false;
+    for (std::size_t i = 0; i < samples.size() && !other; ++i) {
+      if (!samples.info(i).valid_data) continue;
+      const auto sender = sender_of(sonar, samples.info(i));
+      other = sender && (!source.sim() || *sender != *source.sim());
+    }
+    if (!other || (source.sim() && pinned_alive())) return std::nullopt;
+    const auto before = source.sim();
     const auto deadline = Clock::now() + kAwaitSimTimeout;
-    while (!source.sim() && Clock::now() < deadline && !shutdown.requested()) {
+    while (source.sim() == before && Clock::now() < deadline && !shutdown.requested()) {
       if (auto code = check_events()) return code;
-      if (!source.sim()) events.wait(DDS_MSECS(10));
+      if (source.sim() == before) events.wait(DDS_MSECS(10));
     }
     return std::nullopt;
   }
 
   // a sensor sample from the pinned sim? (counted and logged when not)
   template <class T>
-  bool admit(const wire::Reader<T>& reader, const dds_sample_info_t& info, const char* what, std::uint64_t frame) {
+  bool admit(const wire::Reader<T>& reader, const dds_sample_info_t& info, SampleKind kind, std::uint64_t frame) {
     const auto sender = sender_of(reader, info);
     const auto why = source.judge_frame(sender);
     if (!why) return true;
-    refused(*why, sender, what, frame);
+    refused(*why, sender, kind, frame);
     return false;
   }
 
@@ -238,7 +248,7 @@ struct RobotNode::Impl {
     std::vector<bool> ok(samples.size(), false);
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (!samples.info(i).valid_data) continue;
-      ok[i] = admit(rgbd, samples.info(i), "rgbd", samples[i].frame);
+      ok[i] = admit(rgbd, samples.info(i), SampleKind::kRgbd, samples[i].frame);
       if (ok[i]) freshness.heard(sim_seconds(samples[i].sim_time_ns));
     }
     for (std::size_t i = samples.size(); i-- > 0;) {
@@ -318,13 +328,11 @@ struct RobotNode::Impl {
         forget_frames();
       }
       auto samples = sonar.take();
-      if (!samples.empty() && !source.sim()) {
-        if (auto code = await_sim()) return *code;
-      }
+      if (auto code = await_sim(samples)) return *code;
       std::vector<bool> ok(samples.size(), false);
       for (std::size_t i = 0; i < samples.size(); ++i) {
         if (!samples.info(i).valid_data) continue;
-        ok[i] = admit(sonar, samples.info(i), "sonar", samples[i].frame);
+        ok[i] = admit(sonar, samples.info(i), SampleKind::kSonar, samples[i].frame);
         if (ok[i]) freshness.heard(sim_seconds(samples[i].sim_time_ns));
       }
       // act on the newest scan of the sim only: an old frame is not worth answering

@@ -72,18 +72,24 @@ class FrameSource {
   std::array<std::uint64_t, kSourceRefusalCount> refused_{};
 };
 
-// A log line per refusal reason at a bounded rate: the first at once, then at most one per period,
-// carrying how many were refused since the last line.
+// what a refused sample was
+enum class SampleKind : std::uint8_t { kSonar, kRgbd, kEvent };
+inline constexpr std::size_t kSampleKindCount = 3;
+std::string_view sample_kind_name(SampleKind k);
+
+// A log line per (refusal reason, kind of sample) at a bounded rate: the first at once, then at most one
+// per period, carrying how many were refused since the last line.
 class RefusalLog {
  public:
-  explicit RefusalLog(double period_s = 5.0) : period_s_(period_s) {}
-  // one more refusal for `r` at `now_s`; the number to report when a line is due now
-  std::optional<std::uint64_t> note(SourceRefusal r, double now_s);
+  explicit RefusalLog(double period_s = 5.0) : period_s_(period_s) { last_.fill(-1e300); }
+  // one more refusal for (`r`, `kind`) at `now_s`; the number to report when a line is due now
+  std::optional<std::uint64_t> note(SourceRefusal r, SampleKind kind, double now_s);
 
  private:
+  static constexpr std::size_t kKeys = kSourceRefusalCount * kSampleKindCount;
   double period_s_;
-  std::array<double, kSourceRefusalCount> last_{-1e300, -1e300, -1e300, -1e300};
-  std::array<std::uint64_t, kSourceRefusalCount> pending_{};
+  std::array<double, kKeys> last_{};
+  std::array<std::uint64_t, kKeys> pending_{};
 };
 
 }  // namespace picket::robot
