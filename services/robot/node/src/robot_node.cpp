@@ -20,7 +20,8 @@ namespace picket::robot {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-// how long a robot that got a frame before any sim announced its spawn waits for that announcement
+// how long a robot waits for a spawn announcement when frames come from a sim it does not follow yet
+// (none pinned, or the pinned one gone)
 constexpr auto kAwaitSimTimeout = std::chrono::milliseconds(250);
 
 std::uint64_t new_session() {
@@ -141,7 +142,7 @@ struct RobotNode::Impl {
 
   double wall_s() const { return std::chrono::duration<double>(Clock::now() - started).count(); }
 
-  // counts a refused sample; one log line per reason at a bounded rate
+  // counts a refused sample; one log line per reason and kind of sample at a bounded rate
   void refused(SourceRefusal r, const std::optional<ParticipantGuid>& sender, SampleKind kind, std::uint64_t frame) {
     const auto n = refusal_log.note(r, kind, wall_s());
     if (!n) return;
