@@ -27,7 +27,8 @@ struct ClaimLog {
     auto s = reader.take(256);
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (!s.info(i).valid_data) continue;
-      Entry e{s[i].frame, picket::wire::claim_mode_name(s[i].mode), s[i].target, s[i].target_distance_m, {}};
+      Entry e{s[i].frame, picket::wire::claim_mode_name(s[i].mode), s[i].target, s[i].target_distance_m, {},
+              s[i].x_m, s[i].y_m, static_cast<double>(s[i].sim_time_ns) * 1e-9};
       for (uint32_t k = 0; k < s[i].sightings._length; ++k) {
         e.seen[s[i].sightings._buffer[k].intruder] = s[i].sightings._buffer[k].distance_m;
       }
@@ -40,6 +41,9 @@ struct ClaimLog {
     std::string target;
     float target_distance_m;
     std::map<std::string, float> seen;
+    double x_m;
+    double y_m;
+    double t_s;
   };
   picket::wire::Reader<picket_msg_Claim> reader;
   std::map<std::uint32_t, std::map<std::uint64_t, Entry>> claims;
@@ -354,6 +358,19 @@ TEST_CASE("picket: kill the only follower of one intruder and another robot take
     if (run.observer.truths().back().sim_time_s > killed_s + 30.0) break;
   }
   INFO("killed at " << killed_s << " s, followed again at " << again_s << " s");
+  {
+    // the claims of every robot around the kill, for the record (why a takeover took as long as it did)
+    std::ofstream dump(run.dir + "/claims.tsv");
+    for (const auto& [id, frames] : run.claims.claims) {
+      for (const auto& [f, c] : frames) {
+        if (c.t_s < killed_s - 5.0 || c.t_s > killed_s + 30.0) continue;
+        dump << id << '\t' << c.t_s << '\t' << c.mode << '\t' << c.target << '\t' << c.x_m << '\t' << c.y_m;
+        for (const auto& [name, d] : c.seen) dump << '\t' << name << ':' << d;
+        dump << '\n';
+      }
+    }
+  }
+  INFO("claims around the kill in " << run.dir << "/claims.tsv");
   REQUIRE(again_s > 0.0);
   // the spare robot may be far (here the last of the file, still near the passage): it drives to
   // where the intruder was last seen; the 2 s goal holds only where a spare is near (see
@@ -398,7 +415,14 @@ TEST_CASE("picket-robot refuses absurd command-line values with exit 2 and says 
       {{"--id", "1", "--pose", "nan,1,0"}, "--pose"},
       {{"--id", "1", "--pose", "1,2"}, "--pose"},
       {{"--id", "1", "--config", "/nonexistent/robot.yaml"}, "--config"},
+      // a picket parameter out of range: refused before anything starts, at its file, line and key
+      {{"--id", "1", "--config", dir + "/bad_picket.yaml"}, "bad_picket.yaml:3: key 'picket.watch.half_view_rad'"},
+      {{"--id", "1", "--config", dir + "/unknown_picket.yaml"}, "unknown_picket.yaml:2: key 'picket.standoff_m'"},
   };
+  {
+    std::ofstream(dir + "/bad_picket.yaml") << "picket:\n  watch:\n    half_view_rad: 9\n";
+    std::ofstream(dir + "/unknown_picket.yaml") << "picket:\n  standoff_m: 2\n";
+  }
   int k = 0;
   for (const auto& [args, key] : cases) {
     std::vector<std::string> argv{bin_path("picket-robot")};

@@ -45,6 +45,11 @@ const PolicyConfig& validated(const PolicyConfig& config) {
   return config;
 }
 
+PicketParams validated(PicketParams params) {
+  validate_picket(params);
+  return params;
+}
+
 }  // namespace
 
 std::vector<ColourClass> hsv_colour_classes(const std::vector<ColourClass>& classes) {
@@ -69,7 +74,7 @@ std::vector<ColourClass> hsv_colour_classes(const std::vector<ColourClass>& clas
 
 PicketPolicy::PicketPolicy(const PolicyConfig& config, PicketParams params, Avoidance avoidance)
     : config_(validated(config)),
-      params_(params),
+      params_(validated(params)),
       avoidance_(avoidance),
       detector_(hsv_colour_classes(config_.perception.colour_classes),
                 [&] {
@@ -149,9 +154,10 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
   const std::vector<std::size_t> own_tracks = board_.update(now, own, peer_seen);
   const std::vector<Track>& tracks = board_.tracks();
 
-  std::optional<std::size_t> mine;
+  Role role;
+  std::vector<WorldPoint> targets;
+  std::optional<WorldPoint> follower_of_mine;  // where the follower of a backup's target stands
   if (has_pose) {
-    std::vector<WorldPoint> targets;
     targets.reserve(tracks.size());
     for (const Track& t : tracks) targets.push_back(t.predicted(now, 1.0));
     std::vector<Agent> agents;
@@ -178,10 +184,19 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
       }
       agents.push_back(std::move(a));
     }
-    mine = assign_targets(agents, targets, params_.assignment)[0];
+    const std::vector<Role> roles = assign_roles(agents, targets, params_.assignment);
+    role = roles[0];
+    if (role.backup) {
+      for (std::size_t k = 1; k < roles.size(); ++k) {
+        if (roles[k].target == role.target && !roles[k].backup) follower_of_mine = agents[k].at;
+      }
+    }
   }
   // without a pose there is no shared frame and no track: the blob branch below approaches
+  const std::optional<std::size_t> mine = role.target;
+  role_ = role;
   assigned_id_ = mine ? tracks[*mine].id : 0;
+  if (!role.backup) holding_watch_ = false;
 
   // 4. obstacles: sonar, depth image, teammates
   obstacles_.begin_frame(now, has_pose, pose);
@@ -222,16 +237,49 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
     out.target_distance_m = distance;
     out.target_bearing_rad = bearing;
   };
-  if (mine) {
-    const Track& t = tracks[*mine];
-    out.target = t.colour;
-    // this robot's own nearest blob of that track, if it sees it
+  // this robot's own nearest blob of track `track`, if it sees it
+  auto own_blob = [&](std::size_t track) {
     std::optional<std::size_t> blob;
     for (std::size_t k = 0; k < own_tracks.size(); ++k) {
-      if (own_tracks[k] != *mine) continue;
+      if (own_tracks[k] != track) continue;
       const std::size_t i = own_sighting[k];
       if (!blob || *out.sightings[i].distance_m < *out.sightings[*blob].distance_m) blob = i;
     }
+    return blob;
+  };
+  if (mine && role.backup) {
+    // a backup: stand where every watched target is in view, its follower clear of the line of sight
+    const Track& t = tracks[*mine];
+    out.target = t.colour;
+    const std::optional<std::size_t> blob = own_blob(*mine);
+    if (blob && std::isfinite(bearings[*blob])) {
+      out.target_distance_m = *out.sightings[*blob].distance_m;
+      out.target_bearing_rad = bearings[*blob];
+    } else {
+      const WorldPoint p = targets[*mine];
+      out.target_distance_m = std::max(0.0, std::hypot(p.x_m - pose.x_m, p.y_m - pose.y_m) - pursuit.centre_offset_m -
+                                                pursuit.camera_forward_m);
+      out.target_bearing_rad = wrap_angle(std::atan2(p.y_m - pose.y_m, p.x_m - pose.x_m) - pose.yaw_rad);
+    }
+    std::vector<WorldPoint> watched;
+    for (std::size_t w : role.watch) watched.push_back(targets[w]);
+    const WatchGoal watch = watch_goal({pose.x_m, pose.y_m}, watched, follower_of_mine, params_.watch);
+    const double dx = watch.stand.x_m - pose.x_m;
+    const double dy = watch.stand.y_m - pose.y_m;
+    const double away = std::hypot(dx, dy);
+    holding_watch_ = away <= (holding_watch_ ? params_.watch.leave_m : params_.watch.arrive_m);
+    if (holding_watch_) {
+      // holding on purpose (the monitor's "stop with a target"), facing the watched targets
+      goal = {wrap_angle(std::atan2(watch.look_at.y_m - pose.y_m, watch.look_at.x_m - pose.x_m) - pose.yaw_rad), 0.0};
+      mode = Mode::kStop;
+    } else {
+      goal = {wrap_angle(std::atan2(dy, dx) - pose.yaw_rad), std::min(params_.watch.speed_m_s, 0.6 * away)};
+      mode = Mode::kNavigate;
+    }
+  } else if (mine) {
+    const Track& t = tracks[*mine];
+    out.target = t.colour;
+    const std::optional<std::size_t> blob = own_blob(*mine);
     if (blob && std::isfinite(bearings[*blob])) {
       last_bearing_rad_ = bearings[*blob];
       lost_side_ = last_bearing_rad_ >= 0.0 ? 1.0 : -1.0;

@@ -33,10 +33,10 @@ std::unique_ptr<Policy> make_policy(std::string_view name, const PolicyConfig& c
     return std::make_unique<ThesisPolicy>(config);
   }
   if (name == "picket") {
-    return std::make_unique<PicketPolicy>(config, PicketParams{}, Avoidance::kPlanner);
+    return std::make_unique<PicketPolicy>(config, config.picket, Avoidance::kPlanner);
   }
   if (name == "braitenberg") {
-    return std::make_unique<PicketPolicy>(config, PicketParams{}, Avoidance::kBraitenberg);
+    return std::make_unique<PicketPolicy>(config, config.picket, Avoidance::kBraitenberg);
   }
   std::string valid;
   for (const std::string& known : policy_names()) {

@@ -14,6 +14,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "picket/config/reader.hpp"
+#include "picket/robot/picket_params.hpp"
 
 namespace picket::robot {
 namespace {
@@ -22,9 +23,11 @@ using config::above;
 using config::above_up_to;
 using config::any;
 using config::at_least;
+using config::between;
 using config::Key;
 using config::Map;
 using config::Value;
+using config::within;
 
 // each plain key once: name, field, allowed values, meaning; the defaults are the structs' own
 constexpr std::array<Key<DriveConfig>, 3> kDriveKeys{{
@@ -57,7 +60,135 @@ constexpr std::array<Key<PerceptionConfig>, 1> kPerceptionKeys{{
     {"produce_masks", &PerceptionConfig::produce_masks, any(), "also write a binary mask per class (monitor mosaic)"},
 }};
 
-constexpr std::array<std::string_view, 4> kSections{"drive", "navigation", "following", "perception"};
+constexpr std::array<std::string_view, 5> kSections{"drive", "navigation", "following", "perception", "picket"};
+
+// the picket policy's parameters (section `picket:`), one table per struct of picket_params.hpp;
+// the body geometry and the sonar mounts are the Pioneer's, not settings, and have no keys
+constexpr std::array<Key<PicketParams>, 3> kPicketKeys{{
+    {"claim_expiry_s", &PicketParams::claim_expiry_s, above(0.0),
+     "a teammate's claim older than this (sim time) is dead and its intruder taken over, s"},
+    {"teammate_radius_m", &PicketParams::teammate_radius_m, at_least(0.0), "a teammate's body kept clear of, m"},
+    {"teammate_horizon_m", &PicketParams::teammate_horizon_m, at_least(0.0),
+     "teammates farther than this are not obstacles, m"},
+}};
+
+constexpr std::array<Key<PursuitParams>, 11> kPursuitKeys{{
+    {"standoff_m", &PursuitParams::standoff_m, above(0.0), "depth of the target's near face to hold, m"},
+    {"hold_band_m", &PursuitParams::hold_band_m, at_least(0.0), "within this of the standoff: holding (stop), m"},
+    {"gain_per_s", &PursuitParams::gain_per_s, above(0.0), "forward speed per metre of standoff error, 1/s"},
+    {"feedforward", &PursuitParams::feedforward, within(0.0, 2.0), "share of the target's radial speed added"},
+    {"max_speed_m_s", &PursuitParams::max_speed_m_s, above(0.0), "pursuit speed limit, m/s"},
+    {"dropout_s", &PursuitParams::dropout_s, at_least(0.0), "unseen this long: lost (before: followed by prediction), s"},
+    {"search_speed_m_s", &PursuitParams::search_speed_m_s, above(0.0), "driving to where a lost target was, m/s"},
+    {"arrive_radius_m", &PursuitParams::arrive_radius_m, above(0.0),
+     "this near the remembered position: turn toward the side it left, m"},
+    {"search_turn_rad_s", &PursuitParams::search_turn_rad_s, above(0.0), "turning to look for it, rad/s"},
+    {"camera_forward_m", &PursuitParams::camera_forward_m, any(), "camera ahead of the robot origin, m"},
+    {"centre_offset_m", &PursuitParams::centre_offset_m, at_least(0.0), "target centre beyond its near face, m"},
+}};
+
+constexpr std::array<Key<BlobDetectorConfig>, 3> kBlobKeys{{
+    {"min_blob_pixels", &BlobDetectorConfig::min_blob_pixels, at_least(1.0),
+     "smaller components are specks, ignored (at reference_pixels)"},
+    {"reference_pixels", &BlobDetectorConfig::reference_pixels, above(0.0), "image size min_blob_pixels is for"},
+    {"depth_percentile", &BlobDetectorConfig::depth_percentile, within(0.0, 1.0),
+     "a blob's depth: this quantile of its depth pixels"},
+}};
+
+constexpr std::array<Key<DepthObstacleConfig>, 5> kDepthKeys{{
+    {"camera_height_m", &DepthObstacleConfig::camera_height_m, above(0.0), "optical centre above the floor, m"},
+    {"camera_forward_m", &DepthObstacleConfig::camera_forward_m, any(), "camera ahead of the robot origin, m"},
+    {"min_height_m", &DepthObstacleConfig::min_height_m, at_least(0.0), "lower readings are the floor, m"},
+    {"max_range_m", &DepthObstacleConfig::max_range_m, above(0.0), "farther readings are not obstacles, m"},
+    {"band_px", &DepthObstacleConfig::band_px, at_least(1.0), "columns per band (one point per band)"},
+}};
+
+constexpr std::array<Key<PlannerConfig>, 19> kPlannerKeys{{
+    {"side_margin_m", &PlannerConfig::side_margin_m, at_least(0.0), "free lane beside the body a heading needs, m"},
+    {"sonar_horizon_m", &PlannerConfig::sonar_horizon_m, above(0.0), "farther sonar echoes are ignored, m"},
+    {"memory_s", &PlannerConfig::memory_s, at_least(0.0), "obstacle points are kept this long, s"},
+    {"memory_radius_m", &PlannerConfig::memory_radius_m, at_least(0.0), "and only within this distance, m"},
+    {"memory_cell_m", &PlannerConfig::memory_cell_m, above(0.0), "one remembered point per cell of this size, m"},
+    {"stop_clearance_m", &PlannerConfig::stop_clearance_m, at_least(0.0), "forward speed 0 at this clearance, m"},
+    {"slow_clearance_m", &PlannerConfig::slow_clearance_m, above(0.0), "full speed above this clearance, m"},
+    {"free_clearance_m", &PlannerConfig::free_clearance_m, above(0.0), "a heading with less clearance is blocked, m"},
+    {"unknown_clearance_m", &PlannerConfig::unknown_clearance_m, at_least(0.0),
+     "clearance assumed where no sensor looks, m"},
+    {"goal_weight", &PlannerConfig::goal_weight, at_least(0.0), "cost per radian away from the goal heading"},
+    {"turn_weight", &PlannerConfig::turn_weight, at_least(0.0), "cost per radian away from straight ahead"},
+    {"smooth_weight", &PlannerConfig::smooth_weight, at_least(0.0), "cost per radian away from the last heading"},
+    {"clearance_weight", &PlannerConfig::clearance_weight, at_least(0.0), "cost per metre of clearance missing"},
+    {"wanted_clearance_m", &PlannerConfig::wanted_clearance_m, above(0.0), "clearance that costs nothing extra, m"},
+    {"turn_gain", &PlannerConfig::turn_gain, above(0.0), "turn rate per radian of heading error, 1/s"},
+    {"max_turn_rad_s", &PlannerConfig::max_turn_rad_s, above(0.0), "turn-rate limit, rad/s"},
+    {"max_speed_m_s", &PlannerConfig::max_speed_m_s, above(0.0), "forward speed limit, m/s"},
+    {"max_reverse_m_s", &PlannerConfig::max_reverse_m_s, at_least(0.0), "reverse speed limit, m/s"},
+    {"turn_in_place_rad", &PlannerConfig::turn_in_place_rad, above_up_to(0.0, 3.15),
+     "headings farther than this from ahead: turn without driving, rad"},
+}};
+
+constexpr std::array<Key<EscapeConfig>, 14> kEscapeKeys{{
+    {"window_s", &EscapeConfig::window_s, above(0.0), "progress is judged over this much sim time, s"},
+    {"min_progress_m", &EscapeConfig::min_progress_m, at_least(0.0), "moving less than this while asking to move, m"},
+    {"min_turn_rad", &EscapeConfig::min_turn_rad, at_least(0.0), "and turning less than this: no progress, rad"},
+    {"asked_speed_m_s", &EscapeConfig::asked_speed_m_s, at_least(0.0), "asking to move: mean |speed| above this, m/s"},
+    {"asked_turn_rad_s", &EscapeConfig::asked_turn_rad_s, at_least(0.0), "or mean |turn| above this, rad/s"},
+    {"touch_range_m", &EscapeConfig::touch_range_m, at_least(0.0), "a sonar reading at most this: touching, m"},
+    {"touch_s", &EscapeConfig::touch_s, above(0.0), "touching this long starts an escape, s"},
+    {"back_off_s", &EscapeConfig::back_off_s, at_least(0.0), "escape: reverse this long, s"},
+    {"back_off_speed_m_s", &EscapeConfig::back_off_speed_m_s, at_least(0.0), "at this speed, m/s"},
+    {"back_off_turn_rad_s", &EscapeConfig::back_off_turn_rad_s, at_least(0.0), "turning toward the open side, rad/s"},
+    {"turn_s", &EscapeConfig::turn_s, at_least(0.0), "then turn in place for at most this long, s"},
+    {"turn_rad_s", &EscapeConfig::turn_rad_s, above(0.0), "at this rate, rad/s"},
+    {"done_clearance_m", &EscapeConfig::done_clearance_m, at_least(0.0), "the turn ends once this is free ahead, m"},
+    {"rear_stop_m", &EscapeConfig::rear_stop_m, at_least(0.0), "no reversing with obstacles this near behind, m"},
+}};
+
+constexpr std::array<Key<ExplorerConfig>, 8> kExplorerKeys{{
+    {"cell_m", &ExplorerConfig::cell_m, above(0.0), "visit grid cell size, m"},
+    {"look_ahead_m", &ExplorerConfig::look_ahead_m, above(0.0), "a heading is judged by the cell this far along, m"},
+    {"visit_weight", &ExplorerConfig::visit_weight, at_least(0.0), "cost per visit of that cell"},
+    {"max_visits", &ExplorerConfig::max_visits, at_least(0.0), "visits counted at most"},
+    {"clearance_weight", &ExplorerConfig::clearance_weight, at_least(0.0), "reward per metre of clearance"},
+    {"turn_weight", &ExplorerConfig::turn_weight, at_least(0.0), "cost per radian away from ahead"},
+    {"commit_s", &ExplorerConfig::commit_s, at_least(0.0), "a chosen heading is kept this long, s"},
+    {"speed_m_s", &ExplorerConfig::speed_m_s, above(0.0), "exploring speed, m/s"},
+}};
+
+constexpr std::array<Key<BoardConfig>, 4> kBoardKeys{{
+    {"merge_radius_m", &BoardConfig::merge_radius_m, above(0.0),
+     "a sighting of the same colour this near a track is that track, m"},
+    {"memory_s", &BoardConfig::memory_s, above(0.0), "a track nobody has seen for this long is forgotten, s"},
+    {"velocity_gain", &BoardConfig::velocity_gain, above_up_to(0.0, 1.0), "smoothing of the track velocity"},
+    {"max_speed_m_s", &BoardConfig::max_speed_m_s, above(0.0), "velocity estimates are clamped to this, m/s"},
+}};
+
+constexpr std::array<Key<AssignmentConfig>, 6> kAssignmentKeys{{
+    {"hysteresis_m", &AssignmentConfig::hysteresis_m, at_least(0.0), "a current follower costs this much less, m"},
+    {"same_target_m", &AssignmentConfig::same_target_m, above(0.0), "a claimed target this near a track is it, m"},
+    {"unseen_penalty_m", &AssignmentConfig::unseen_penalty_m, at_least(0.0),
+     "a robot that does not see a target costs this much more, m"},
+    {"backup_max_m", &AssignmentConfig::backup_max_m, at_least(0.0), "a spare backs up a target only this near, m"},
+    {"max_followers", &AssignmentConfig::max_followers, within(1.0, 64.0),
+     "robots per target at most (its follower and backups)"},
+    {"watch_span_m", &AssignmentConfig::watch_span_m, at_least(0.0),
+     "a backup also watches unbacked targets within this of every target it watches, m"},
+}};
+
+constexpr std::array<Key<WatchConfig>, 7> kWatchKeys{{
+    {"distance_m", &WatchConfig::distance_m, above(0.0), "a backup stands this far from the nearest watched target, m"},
+    {"max_distance_m", &WatchConfig::max_distance_m, above(0.0), "and never farther from their centre, m"},
+    {"half_view_rad", &WatchConfig::half_view_rad, between(0.0, 1.5), "watched targets within +-this of the view, rad"},
+    {"min_separation_rad", &WatchConfig::min_separation_rad, within(0.0, 3.14159),
+     "angle at a lone watched target between the backup and its follower, rad"},
+    {"arrive_m", &WatchConfig::arrive_m, above(0.0), "this near its stand a backup holds, m"},
+    {"leave_m", &WatchConfig::leave_m, above(0.0), "and drives again once the stand is this far, m"},
+    {"speed_m_s", &WatchConfig::speed_m_s, above(0.0), "driving to the stand, m/s"},
+}};
+
+constexpr std::array<std::string_view, 9> kPicketSections{"pursuit", "blobs",  "depth",      "planner", "escape",
+                                                          "explorer", "board", "assignment", "watch"};
+
 
 std::string text(double value) { return config::format_number(value); }
 
@@ -204,6 +335,7 @@ void validate(const PolicyConfig& config) {
                             "= " + text(f.max_pixels) + ": must be > following.min_pixels " + text(f.min_pixels));
   }
   check_section<PerceptionConfig>(kPerceptionKeys, config.perception, "perception");
+  validate_picket(config.picket);
   const auto& classes = config.perception.colour_classes;
   if (classes.empty()) throw PolicyConfigError("perception.colour_classes", "must list at least one colour class");
   std::set<std::string> names;
@@ -213,6 +345,39 @@ void validate(const PolicyConfig& config) {
     if (!names.insert(classes[i].name).second) {
       throw PolicyConfigError(key + ".name", "= '" + classes[i].name + "': names must be unique");
     }
+  }
+}
+
+void validate_picket(const PicketParams& p) {
+  check_section<PicketParams>(kPicketKeys, p, "picket");
+  check_section<PursuitParams>(kPursuitKeys, p.pursuit, "picket.pursuit");
+  check_section<BlobDetectorConfig>(kBlobKeys, p.blobs, "picket.blobs");
+  check_section<DepthObstacleConfig>(kDepthKeys, p.depth, "picket.depth");
+  check_section<PlannerConfig>(kPlannerKeys, p.planner, "picket.planner");
+  check_section<EscapeConfig>(kEscapeKeys, p.escape, "picket.escape");
+  check_section<ExplorerConfig>(kExplorerKeys, p.explorer, "picket.explorer");
+  check_section<BoardConfig>(kBoardKeys, p.board, "picket.board");
+  check_section<AssignmentConfig>(kAssignmentKeys, p.assignment, "picket.assignment");
+  check_section<WatchConfig>(kWatchKeys, p.watch, "picket.watch");
+  // rules between keys, reported at the key a user would change
+  if (p.pursuit.hold_band_m >= p.pursuit.standoff_m) {
+    throw PolicyConfigError("picket.pursuit.hold_band_m", "= " + text(p.pursuit.hold_band_m) +
+                                                              ": must be < picket.pursuit.standoff_m " +
+                                                              text(p.pursuit.standoff_m));
+  }
+  if (p.planner.slow_clearance_m <= p.planner.stop_clearance_m) {
+    throw PolicyConfigError("picket.planner.slow_clearance_m", "= " + text(p.planner.slow_clearance_m) +
+                                                                   ": must be > picket.planner.stop_clearance_m " +
+                                                                   text(p.planner.stop_clearance_m));
+  }
+  if (p.watch.leave_m < p.watch.arrive_m) {
+    throw PolicyConfigError("picket.watch.leave_m", "= " + text(p.watch.leave_m) + ": must be >= picket.watch.arrive_m " +
+                                                        text(p.watch.arrive_m));
+  }
+  if (p.watch.max_distance_m < p.watch.distance_m) {
+    throw PolicyConfigError("picket.watch.max_distance_m", "= " + text(p.watch.max_distance_m) +
+                                                               ": must be >= picket.watch.distance_m " +
+                                                               text(p.watch.distance_m));
   }
 }
 
@@ -237,6 +402,26 @@ void apply_policy_document(const config::Value& root, PolicyConfig& config) {
       out.perception.colour_classes.clear();
       for (const Value& item : list->items()) out.perception.colour_classes.push_back(read_colour_class(item, lines));
     }
+  }
+  if (const auto picket = fields.get("picket")) {
+    if (!picket->node().IsMap()) picket->expected("a map (the section must be a map)");
+    lines.record(*picket);
+    const Map section =
+        picket->map(config::key_names<PicketParams>(kPicketKeys, {kPicketSections.begin(), kPicketSections.end()}));
+    for (const Key<PicketParams>& key : kPicketKeys) {
+      if (const auto value = section.get(key.name)) lines.record(*value);
+    }
+    config::read_keys<PicketParams>(section, kPicketKeys, out.picket);
+    PicketParams& p = out.picket;
+    read_section<PursuitParams>(section, "pursuit", kPursuitKeys, p.pursuit, lines);
+    read_section<BlobDetectorConfig>(section, "blobs", kBlobKeys, p.blobs, lines);
+    read_section<DepthObstacleConfig>(section, "depth", kDepthKeys, p.depth, lines);
+    read_section<PlannerConfig>(section, "planner", kPlannerKeys, p.planner, lines);
+    read_section<EscapeConfig>(section, "escape", kEscapeKeys, p.escape, lines);
+    read_section<ExplorerConfig>(section, "explorer", kExplorerKeys, p.explorer, lines);
+    read_section<BoardConfig>(section, "board", kBoardKeys, p.board, lines);
+    read_section<AssignmentConfig>(section, "assignment", kAssignmentKeys, p.assignment, lines);
+    read_section<WatchConfig>(section, "watch", kWatchKeys, p.watch, lines);
   }
   try {
     validate(out);

@@ -2,7 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <map>
 
 #include "picket/robot/assignment.hpp"
 #include "picket/robot/target_board.hpp"
@@ -102,6 +104,122 @@ TEST_CASE("assignment: with no target nobody is assigned", "[coordination]") {
   const auto out = assign_targets(agents, std::vector<WorldPoint>{}, {});
   CHECK_FALSE(out[0].has_value());
   CHECK_FALSE(out[1].has_value());
+}
+
+namespace {
+
+// the role every robot's own run of the rule gives robot `id`, with `self` first in its list
+// (as each robot builds it) and the teammates in any order
+std::map<std::uint32_t, Role> roles_by_id(const std::vector<Agent>& agents, const std::vector<WorldPoint>& targets,
+                                          const AssignmentConfig& config) {
+  std::map<std::uint32_t, Role> out;
+  const auto roles = assign_roles(agents, targets, config);
+  for (std::size_t i = 0; i < agents.size(); ++i) out[agents[i].id] = roles[i];
+  return out;
+}
+
+bool same(const std::map<std::uint32_t, Role>& a, const std::map<std::uint32_t, Role>& b) {
+  if (a.size() != b.size()) return false;
+  for (const auto& [id, r] : a) {
+    const auto it = b.find(id);
+    if (it == b.end() || it->second.target != r.target || it->second.backup != r.backup ||
+        it->second.watch != r.watch) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("assignment: a spare robot backs up and watches every intruder with a lone follower", "[coordination]") {
+  // blue (0) and green (1) 3.3 m apart, each followed from 2 m; robot 3 is 8 m back and sees both
+  const std::vector<WorldPoint> targets{{20.5, 9.2}, {22.0, 6.3}};
+  Agent r1 = agent(1, 18.5, 9.2, {0});
+  r1.following = targets[0];
+  Agent r2 = agent(2, 20.0, 6.3, {1});
+  r2.following = targets[1];
+  const Agent r3 = agent(3, 13.0, 8.0, {0, 1});
+  const auto roles = roles_by_id({r1, r2, r3}, targets, {});
+  CHECK(roles.at(1).target == 0u);
+  CHECK_FALSE(roles.at(1).backup);
+  CHECK(roles.at(2).target == 1u);
+  CHECK_FALSE(roles.at(2).backup);
+  // robot 3: a backup of the nearer (blue, 7.6 m), watching green as well (nobody else backs it up)
+  CHECK(roles.at(3).backup);
+  CHECK(roles.at(3).target == 0u);
+  CHECK(roles.at(3).watch == std::vector<std::size_t>{0, 1});
+}
+
+TEST_CASE("assignment: after a follower's claim expires its intruder goes to the backup, on every robot alike",
+          "[coordination]") {
+  const std::vector<WorldPoint> targets{{20.5, 9.2}, {22.0, 6.3}};
+  Agent r1 = agent(1, 18.5, 9.2, {0});
+  r1.following = targets[0];
+  Agent r3 = agent(3, 16.8, 7.4, {0, 1});  // the backup, already standing at its watch place
+  r3.following = targets[0];
+  // robot 2 (green's only follower) was killed: its claim expired, so it is in nobody's list.
+  // Each survivor runs the rule on its own list, itself first, the teammates in its own order.
+  const auto seen_by_1 = roles_by_id({r1, r3}, targets, {});
+  const auto seen_by_3 = roles_by_id({r3, r1}, targets, {});
+  CHECK(same(seen_by_1, seen_by_3));
+  CHECK(seen_by_3.at(3).target == 1u);  // green, the orphan
+  CHECK_FALSE(seen_by_3.at(3).backup);  // it follows it now
+  CHECK(seen_by_3.at(1).target == 0u);  // blue keeps its follower (hysteresis)
+  // views that differ by less than a millimetre (each robot placed the tracks itself) agree
+  std::vector<WorldPoint> moved = targets;
+  moved[1].x_m += 0.0004;
+  Agent r3_moved = r3;
+  r3_moved.at.y_m -= 0.0003;
+  CHECK(same(roles_by_id({r3_moved, r1}, moved, {}), seen_by_1));
+  // the orphan goes to a spare that does not see it too (a remembered track): there is nobody else
+  Agent blind = agent(3, 12.0, 8.0, {});
+  const auto blind_roles = roles_by_id({r1, blind}, targets, {});
+  CHECK(blind_roles.at(3).target == 1u);
+  CHECK_FALSE(blind_roles.at(3).backup);
+}
+
+TEST_CASE("assignment: a backup watches only intruders it can keep in view together", "[coordination]") {
+  // two intruders 9 m apart: the spare backs up the nearer one and watches only it
+  const std::vector<WorldPoint> targets{{0.0, 0.0}, {9.0, 0.0}};
+  Agent r1 = agent(1, -2.0, 0.0, {0});
+  r1.following = targets[0];
+  Agent r2 = agent(2, 11.0, 0.0, {1});
+  r2.following = targets[1];
+  const Agent r3 = agent(3, 3.0, 4.0, {0, 1});
+  const auto roles = roles_by_id({r3, r2, r1}, targets, {});
+  CHECK(roles.at(3).backup);
+  CHECK(roles.at(3).target == 0u);  // 5 m vs 7.2 m
+  CHECK(roles.at(3).watch == std::vector<std::size_t>{0});
+  // two spares: each intruder gets its own backup, none watches two
+  const Agent r4 = agent(4, 7.0, 4.0, {1});
+  const auto four = roles_by_id({r1, r2, r3, r4}, targets, {});
+  CHECK(four.at(3).watch == std::vector<std::size_t>{0});
+  CHECK(four.at(4).target == 1u);
+  CHECK(four.at(4).watch == std::vector<std::size_t>{1});
+}
+
+TEST_CASE("watch_goal: one intruder is watched from beside its follower, several all in view", "[coordination]") {
+  const WatchConfig config;
+  // the follower stands west of the intruder; a backup coming from the same side stands turned away
+  const WorldPoint target{0.0, 0.0};
+  const WatchGoal one = watch_goal({-6.0, 0.5}, std::vector<WorldPoint>{target}, WorldPoint{-2.0, 0.0}, config);
+  CHECK(std::hypot(one.stand.x_m, one.stand.y_m) == Approx(config.distance_m));
+  const double angle = std::atan2(one.stand.y_m, one.stand.x_m);
+  CHECK(std::abs(std::remainder(angle - M_PI, 2.0 * M_PI)) == Approx(config.min_separation_rad));
+  CHECK(one.stand.y_m > 0.0);  // on the backup's own (north) side
+  CHECK(one.look_at.x_m == Approx(0.0));
+  // two intruders 3.3 m apart: the stand sees both within +-half_view_rad when facing their centre
+  const std::vector<WorldPoint> two{{20.5, 9.2}, {22.0, 6.3}};
+  const WatchGoal both = watch_goal({13.0, 8.0}, two, std::nullopt, config);
+  const double facing = std::atan2(both.look_at.y_m - both.stand.y_m, both.look_at.x_m - both.stand.x_m);
+  for (const WorldPoint& p : two) {
+    const double bearing = std::remainder(std::atan2(p.y_m - both.stand.y_m, p.x_m - both.stand.x_m) - facing,
+                                          2.0 * M_PI);
+    CHECK(std::abs(bearing) <= config.half_view_rad + 1e-9);
+    CHECK(std::hypot(p.x_m - both.stand.x_m, p.y_m - both.stand.y_m) >= config.distance_m - 1e-9);
+  }
+  CHECK(both.stand.x_m < 20.5);  // on the robot's (west) side
 }
 
 TEST_CASE("board: two intruders of one colour are two tracks, and a teammate's sighting joins the right one",

@@ -196,6 +196,60 @@ TEST_CASE("picket: a stale claim is ignored and its intruder taken over", "[poli
   CHECK(d.target == std::optional<std::string>("blue"));
 }
 
+TEST_CASE("picket: a backup watching both intruders follows the orphan in the first frame its follower's claim is dead",
+          "[policy]") {
+  // robot 3 at the origin sees blue 0.3 rad left and green 0.3 rad right, 4 m away; robots 1 and 2
+  // follow them from 1.8 m straight behind (they see them ahead)
+  PicketParams params = still_params();
+  PicketPolicy r3(PolicyConfig{}, params);
+  TestFrame both(160, 120, test::kFloorGrey, 0);
+  both.fill(80 - 44 - 6, 40, 12, 30, test::kBluePaint, 4000);
+  both.fill(80 + 44 - 6, 40, 12, 30, test::kGreenPaint, 4000);
+  const ImageView view = view_of(both);
+  const double left = view.bearing_of_column(80 - 44);
+  const double right = view.bearing_of_column(80 + 44);
+  REQUIRE(left > 0.2);
+  REQUIRE(right < -0.2);
+  auto at = [&](double bearing) { return *place_sighting(0, 0, 0, 4.0, bearing, 0.05, 0.2); };
+  auto follower = [&](std::uint32_t id, double t, const std::string& colour, WorldPoint target) {
+    // 2.05 m behind the centre along x: its face 1.8 m ahead of the camera
+    PeerClaim p = peer(id, t, target.x_m - 2.05, target.y_m, 0.0);
+    p.target = colour;
+    p.target_distance_m = 1.8;
+    p.target_bearing_rad = 0.0;
+    p.following = true;
+    p.sightings.push_back({colour, 1.8, 0.0});
+    return p;
+  };
+  const WorldPoint blue = at(left);
+  const WorldPoint green = at(right);
+  // robots 1 and 2 alive: robot 3 is a backup watching both
+  Decision d;
+  std::uint64_t f = 1;
+  for (; f <= 5; ++f) {
+    const double t = kPeriod * static_cast<double>(f);
+    r3.observe_fleet(3, std::vector<PeerClaim>{follower(1, t, "blue", blue), follower(2, t, "green", green)});
+    d = r3.decide(scan_at(f, 0, 0, 0), view);
+  }
+  REQUIRE(r3.tracks().size() == 2);
+  CHECK(r3.role().backup);
+  CHECK(r3.role().watch.size() == 2);
+  CHECK(d.mode != Mode::kPursue);
+  // robot 2 is killed after frame 5: its last claim ages; robot 1 goes on claiming
+  const PeerClaim last_of_2 = follower(2, kPeriod * 5.0, "green", green);
+  std::optional<double> taken_s;
+  for (; f <= 40 && !taken_s; ++f) {
+    const double t = kPeriod * static_cast<double>(f);
+    r3.observe_fleet(3, std::vector<PeerClaim>{follower(1, t, "blue", blue), last_of_2});
+    d = r3.decide(scan_at(f, 0, 0, 0), view);
+    if (d.mode == Mode::kPursue && d.target == std::optional<std::string>("green")) taken_s = t;
+  }
+  REQUIRE(taken_s);
+  // the first frame after the claim's expiry (0.4 s after its last claim), not later
+  CHECK(*taken_s - kPeriod * 5.0 > params.claim_expiry_s);
+  CHECK(*taken_s - kPeriod * 5.0 <= params.claim_expiry_s + kPeriod + 1e-9);
+}
+
 TEST_CASE("picket: a spare robot far from every intruder explores instead of piling on", "[policy]") {
   PicketPolicy r3(PolicyConfig{});
   // robots 1 and 2 follow the one intruder near (10, 0); robot 3 is 9 m away and sees nothing

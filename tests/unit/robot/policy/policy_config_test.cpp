@@ -1,5 +1,6 @@
 // PolicyConfig: the thesis's defaults, YAML overrides, and errors that name the file, line and key
 #include "picket/robot/policy_config.hpp"
+#include "picket/robot/picket_policy.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -93,7 +94,7 @@ TEST_CASE("an unknown key is an error naming the file, line and key", "[policy][
                         Catch::Contains("unknown key") && Catch::Contains("balance_band_m"));
   CHECK_THROWS_WITH(from_yaml("speed: 3\n"),
                     Catch::Contains("test.yaml:1:") && Catch::Contains("speed") &&
-                        Catch::Contains("drive, navigation, following, perception"));
+                        Catch::Contains("drive, navigation, following, perception, picket"));
   CHECK_THROWS_WITH(from_yaml("perception:\n  colour_classes:\n    - name: blue\n      colour: 3\n"),
                     Catch::Contains("perception.colour_classes[0].colour"));
 }
@@ -187,4 +188,66 @@ TEST_CASE("validate names the key of a bad programmatic config", "[policy][confi
 }
 
 }  // namespace
+TEST_CASE("picket: the policy's parameters come from the config's picket section", "[policy][config]") {
+  const PolicyConfig c = from_yaml(R"(
+picket:
+  claim_expiry_s: 0.5
+  pursuit:
+    standoff_m: 2.0
+  assignment:
+    max_followers: 3
+  watch:
+    distance_m: 3.0
+)");
+  CHECK(c.picket.claim_expiry_s == 0.5);
+  CHECK(c.picket.pursuit.standoff_m == 2.0);
+  CHECK(c.picket.pursuit.hold_band_m == PursuitParams{}.hold_band_m);  // unnamed keys keep their defaults
+  CHECK(c.picket.assignment.max_followers == 3);
+  CHECK(c.picket.watch.distance_m == 3.0);
+  // make_policy hands them to picket and braitenberg
+  for (const char* name : {"picket", "braitenberg"}) {
+    const auto policy = make_policy(name, c);
+    const auto* picket = dynamic_cast<const PicketPolicy*>(policy.get());
+    REQUIRE(picket != nullptr);
+    CHECK(picket->params().pursuit.standoff_m == 2.0);
+    CHECK(picket->params().claim_expiry_s == 0.5);
+  }
+  CHECK_NOTHROW(validate(PolicyConfig{}));
+}
+
+TEST_CASE("picket: a bad, unknown or inconsistent picket key names the file, line and key", "[policy][config]") {
+  // out of range
+  CHECK_THROWS_WITH(from_yaml("picket:\n  pursuit:\n    standoff_m: 1.5\n  watch:\n    half_view_rad: 2\n"),
+                    Catch::Contains("test.yaml:5:") && Catch::Contains("picket.watch.half_view_rad") &&
+                        Catch::Contains("(0, 1.5)"));
+  CHECK_THROWS_WITH(from_yaml("picket:\n  claim_expiry_s: 0\n"),
+                    Catch::Contains("test.yaml:2:") && Catch::Contains("picket.claim_expiry_s"));
+  CHECK_THROWS_WITH(from_yaml("picket:\n  assignment:\n    max_followers: 1.5\n"),
+                    Catch::Contains("test.yaml:3:") && Catch::Contains("picket.assignment.max_followers"));
+  // unknown, with a suggestion; an unknown section
+  CHECK_THROWS_WITH(from_yaml("picket:\n  pursuit:\n    standof_m: 2\n"),
+                    Catch::Contains("test.yaml:3:") && Catch::Contains("picket.pursuit.standof_m") &&
+                        Catch::Contains("standoff_m"));
+  CHECK_THROWS_WITH(from_yaml("picket:\n  body:\n    front_m: 0.3\n"),
+                    Catch::Contains("test.yaml:2:") && Catch::Contains("picket.body"));
+  // a wrong type
+  CHECK_THROWS_WITH(from_yaml("picket:\n  board:\n    memory_s: \"20\"\n"),
+                    Catch::Contains("test.yaml:3:") && Catch::Contains("picket.board.memory_s"));
+  // a rule between two keys, at the line of the one named
+  CHECK_THROWS_WITH(from_yaml("picket:\n  watch:\n    arrive_m: 1.5\n    leave_m: 1.0\n"),
+                    Catch::Contains("test.yaml:4:") && Catch::Contains("picket.watch.leave_m") &&
+                        Catch::Contains("arrive_m"));
+  CHECK_THROWS_WITH(from_yaml("picket:\n  pursuit:\n    hold_band_m: 2.0\n"),
+                    Catch::Contains("test.yaml:3:") && Catch::Contains("picket.pursuit.hold_band_m"));
+  // a config refused leaves it unchanged
+  PolicyConfig c;
+  CHECK_THROWS(apply_policy_yaml(YAML::Load("picket:\n  claim_expiry_s: 0.9\n  pursuit: {standoff_m: -1}\n"), c,
+                                 "test.yaml"));
+  CHECK(c.picket.claim_expiry_s == PicketParams{}.claim_expiry_s);
+  // params built in code are checked too
+  PicketParams bad;
+  bad.watch.max_distance_m = 1.0;
+  CHECK_THROWS_AS(PicketPolicy(PolicyConfig{}, bad), PolicyConfigError);
+}
+
 }  // namespace picket::robot

@@ -1,5 +1,6 @@
-// the picket policy's parameters: plain structs with commented defaults (the YAML keys come with
-// the strict config reader; until then these defaults are the policy)
+// the picket policy's parameters: plain structs with commented defaults; a robot config file
+// overrides them key by key in its `picket:` section (policy_config.cpp's key tables: the same
+// names, one sub-section per struct, e.g. picket.pursuit.standoff_m)
 #pragma once
 
 #include "picket/robot/assignment.hpp"
@@ -41,6 +42,7 @@ struct PicketParams {
   ExplorerConfig explorer;          // exploring with nothing to follow
   BoardConfig board;                // world tracks of intruders
   AssignmentConfig assignment;      // the shared assignment rule
+  WatchConfig watch;                // where a backup stands
 };
 
 }  // namespace picket::robot

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "picket/robot/assignment.hpp"
 #include "picket/robot/blob_detector.hpp"
 #include "picket/robot/depth_obstacles.hpp"
 #include "picket/robot/explorer.hpp"
@@ -44,6 +45,8 @@ class PicketPolicy : public Policy {
   const std::vector<Track>& tracks() const { return board_.tracks(); }
   // id of the track it is assigned to (0: none)
   std::uint32_t assigned_track() const { return assigned_id_; }
+  // its role in the last decide (target indices into tracks())
+  const Role& role() const { return role_; }
   // escapes started so far
   unsigned escapes() const { return escape_.escapes(); }
   const PicketParams& params() const { return params_; }
@@ -69,9 +72,11 @@ class PicketPolicy : public Policy {
   std::vector<DepthPoint> depth_points_;
   std::uint64_t bad_frames_{0};
   std::uint32_t assigned_id_{0};
+  Role role_;
   double last_heading_rad_{0.0};
   double lost_side_{1.0};            // +1: the target was last seen on the left
   double last_bearing_rad_{0.0};
+  bool holding_watch_{false};        // a backup at its stand (hysteresis between arrive_m and leave_m)
   enum class BraitenbergState { kForward, kLeft, kRight } braitenberg_state_{BraitenbergState::kForward};
 };
 

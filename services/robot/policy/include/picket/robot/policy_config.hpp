@@ -8,6 +8,7 @@
 
 #include "picket/robot/arithmetic_mean_navigation.hpp"
 #include "picket/robot/colour_segmenter.hpp"
+#include "picket/robot/picket_params.hpp"
 #include "picket/robot/pixel_balance_following.hpp"
 #include "picket/robot/wheel_command.hpp"
 
@@ -21,12 +22,13 @@ class Value;
 
 namespace picket::robot {
 
-// everything a policy is built from; the defaults are the thesis's
+// everything a policy is built from; the defaults are the thesis's (and picket_params.hpp's)
 struct PolicyConfig {
   DriveConfig drive;            // MAX_SPEED 5.24, cruise 0.5 MAX_SPEED, turns +-0.5 rad/s
   NavigationConfig navigation;  // raw 1024 @ 0 m .. 0 @ 5 m, trigger 3.2 m, band 0.015 m, raw 700
   FollowingConfig following;    // search below 10 px, stop above 3000 px, of a 32768-px image
   PerceptionConfig perception;  // blue and green with the thesis's RGB thresholds, no masks
+  PicketParams picket;          // the picket and braitenberg policies' parameters (section `picket:`)
 };
 
 // a configuration value that is out of range; key() is its dotted path, e.g. "drive.cruise_fraction"
@@ -43,6 +45,8 @@ class PolicyConfigError : public std::invalid_argument {
 
 // Checks every value's range and the colour classes; throws PolicyConfigError naming the key.
 void validate(const PolicyConfig& config);
+// Checks the picket parameters alone (keys "picket.<section>.<key>"); validate() includes it.
+void validate_picket(const PicketParams& params);
 
 // Overrides `config` with the keys of `root` (a map; null = nothing to change). Keys it does not
 // name keep their values; a colour_classes list replaces the whole list. The rules are the
