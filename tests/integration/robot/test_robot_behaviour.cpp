@@ -302,7 +302,7 @@ TEST_CASE("picket: in the thesis world both intruders are followed at once withi
 
 TEST_CASE("picket: kill the only follower of one intruder and another robot takes it over", "[robot][integration][picket]") {
   LockstepRun run("thesis.yaml", {1, 2, 3}, 110.0, "picket");
-  // wait until both intruders are followed, one of them by a single robot, for 3 s of sim time
+  // wait until both intruders are followed, one of them by a single robot, the other backed up, for 3 s
   const auto deadline = std::chrono::steady_clock::now() + 900s;
   std::string lonely;
   std::uint32_t victim = 0;
@@ -324,9 +324,12 @@ TEST_CASE("picket: kill the only follower of one intruder and another robot take
       if (it->second.mode == "pursue" || it->second.mode == "stop") followers[it->second.target].push_back(id);
     }
     const double now_s = run.observer.truths().back().sim_time_s;
+    // the fleet in place: one intruder with its follower alone, the other with its follower and the
+    // spare backing it up (holding at its watch place, mode stop); a kill while the spare is still on
+    // its way out of the passage measures a drive, not the takeover rule
     std::string candidate;
     for (const std::string name : {"blue", "green"}) {
-      if (followers[name].size() == 1 && !followers[name == "blue" ? "green" : "blue"].empty()) candidate = name;
+      if (followers[name].size() == 1 && followers[name == "blue" ? "green" : "blue"].size() >= 2) candidate = name;
     }
     if (candidate.empty() || candidate != lonely) {
       lonely = candidate;
@@ -372,10 +375,10 @@ TEST_CASE("picket: kill the only follower of one intruder and another robot take
   }
   INFO("claims around the kill in " << run.dir << "/claims.tsv");
   REQUIRE(again_s > 0.0);
-  // the spare robot may be far (here the last of the file, still near the passage): it drives to
-  // where the intruder was last seen; the 2 s goal holds only where a spare is near (see
-  // docs/decisions/policy.md)
-  CHECK(again_s - killed_s < 25.0);
+  // the goal: followed again within 2 s of sim time (the dead claim's 0.4 s expiry included), plus
+  // 0.25 s because killed_s is the newest truth this test had polled when it sent SIGKILL, which may
+  // trail the sim by a few 64 ms frames
+  CHECK(again_s - killed_s <= 2.0 + 0.25);
 }
 
 TEST_CASE("picket: a robot facing a wall backs away and never pushes it for a second", "[robot][integration][picket]") {
