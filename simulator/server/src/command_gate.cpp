@@ -87,6 +87,11 @@ std::uint64_t CommandIssueLog::total(std::uint32_t robot_id, CommandIssue issue)
   return it == slots_.end() ? 0 : it->second.total;
 }
 
+IssueTotals CommandIssueLog::totals(std::uint32_t robot_id) const {
+  return {total(robot_id, CommandIssue::kNonFinite), total(robot_id, CommandIssue::kClamped),
+          total(robot_id, CommandIssue::kForeign) + total(robot_id, CommandIssue::kWrongSession)};
+}
+
 std::uint64_t CommandIssueLog::total_from(std::uint32_t robot_id, CommandIssue issue, const std::string& sender) const {
   auto it = slots_.find({robot_id, issue});
   if (it == slots_.end()) return 0;

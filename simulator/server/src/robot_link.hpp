@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstdint>
 #include <deque>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include "picket/sim/answer_ledger.hpp"
@@ -26,7 +28,8 @@ struct DelayedFrame {
 
 struct RobotLink {
   RobotLink(const wire::Participant& p, std::uint32_t id, double watchdog_s)
-      : sonar(p, wire::sonar_topic(id), wire::Profile::kSensor),
+      : robot_id(id),
+        sonar(p, wire::sonar_topic(id), wire::Profile::kSensor),
         rgbd(p, wire::rgbd_topic(id), wire::Profile::kSensor),
         wheels(p, wire::wheels_topic(id), wire::Profile::kCommand),
         watchdog(watchdog_s) {}
@@ -36,6 +39,19 @@ struct RobotLink {
     if (!linked_) linked_ = sonar.matched_readers() > 0 && !wheels.matched_publications().empty();
     return linked_;
   }
+  // Publishes a sonar frame. The sonar goes last: robots decide on the sonar frame, so the image is
+  // already there; the clock is read before the write, which returns only after local delivery (a robot
+  // may have answered by then).
+  void send_sonar(const picket_msg_SonarScan& scan);
+  // Publishes an RGB-D frame borrowing `rgb` and `depth_mm`.
+  void send_rgbd(std::uint64_t frame, std::int64_t sim_time_ns, const picket_msg_CameraIntrinsics& intrinsics,
+                 std::span<const std::uint8_t> rgb, std::span<const std::uint16_t> depth_mm);
+  // Holds a frame back until `held.due` (injected latency).
+  void hold(DelayedFrame held) { delayed.push_back(std::move(held)); }
+  // Sends the held frames due at `now`; returns when the next one is due, if any.
+  std::optional<std::chrono::steady_clock::time_point> send_due(std::chrono::steady_clock::time_point now);
+
+  std::uint32_t robot_id;
   wire::Writer<picket_msg_SonarScan> sonar;
   wire::Writer<picket_msg_RgbdFrame> rgbd;
   wire::Reader<picket_msg_WheelCommand> wheels;

@@ -1,11 +1,14 @@
 #include "picket/sim/sensor_faults.hpp"
 
 #include <cerrno>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
+
+#include "picket/scenario/random.hpp"
 
 namespace picket::sim {
 
@@ -142,6 +145,37 @@ std::string SensorFaults::describe() const {
   if (!latency.empty()) out += "latency " + latency + " ms";
   if (!drop.empty()) out += std::string(out.empty() ? "" : ", ") + "drop " + drop + " %";
   return out;
+}
+
+bool frame_withheld(std::uint64_t scenario_seed, std::uint32_t robot_id, std::uint64_t frame, double drop_pct) {
+  if (drop_pct <= 0.0) return false;
+  const std::uint64_t z = scenario::derive_seed(scenario::derive_seed(scenario_seed, robot_id), frame);
+  return static_cast<double>(z >> 11) * 0x1.0p-53 * 100.0 < drop_pct;
+}
+
+std::string read_text(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) throw std::invalid_argument(path + ": cannot be read");
+  std::string text;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
+  std::fclose(f);
+  return text;
+}
+
+FaultFileWatch::Change FaultFileWatch::poll(const SensorFaults& current) {
+  if (path_.empty()) return {};
+  std::error_code ec;
+  const auto mtime = std::filesystem::last_write_time(path_, ec);
+  if (ec || mtime == mtime_) return {};
+  mtime_ = mtime;
+  try {
+    SensorFaults next = SensorFaults::parse_file(read_text(path_), path_);
+    if (next == current) return {};
+    return {std::move(next), {}};
+  } catch (const std::exception& e) {
+    return {std::nullopt, e.what()};
+  }
 }
 
 }  // namespace picket::sim

@@ -1,7 +1,9 @@
 // the server loop: presence -> spawn / take-over / offline; commands -> admission -> watchdog -> wheels;
 // sensors, truth and events out; lockstep waits for answers, realtime paces and spreads robots over the
-// sensor period. The decisions are pure classes beside it (registry, spawn planner, admission, answer
-// ledger, lockstep barrier, pacer, stall guard, contact onsets); the wire is in wire_convert.
+// sensor period. What the loop decides is in pure units beside it (options, registry, spawn planner,
+// admission, answer ledger, lockstep barrier, pacer, stall guard, contact onsets, sensor faults, run
+// report); the wire is in wire_convert, a robot's writers and held frames in robot_link, the truth frame
+// in truth_assembly.
 #include "picket/sim/sim_server.hpp"
 
 #include <spdlog/spdlog.h>
@@ -9,8 +11,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <map>
 #include <set>
 
@@ -18,11 +18,12 @@
 #include "picket/sim/fleet_registry.hpp"
 #include "picket/sim/ode_handles.hpp"
 #include "picket/sim/pacing.hpp"
-#include "picket/sim/random.hpp"
+#include "picket/sim/run_report.hpp"
 #include "picket/sim/sensor_pool.hpp"
 #include "picket/sim/spawn_planner.hpp"
 #include "picket/sim/world.hpp"
 #include "robot_link.hpp"
+#include "truth_assembly.hpp"
 #include "wire_convert.hpp"
 
 namespace picket::sim {
@@ -41,33 +42,7 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 std::int64_t to_ns(double t_s) { return static_cast<std::int64_t>(std::llround(t_s * kNsPerS)); }
 std::string robot_name(std::uint32_t id) { return "robot_" + std::to_string(id); }
 
-std::string senders_text(const std::map<std::string, std::uint64_t>& senders) {
-  std::string out;
-  for (const auto& [who, n] : senders) out += (out.empty() ? "" : ", ") + who + " x" + std::to_string(n);
-  return out;
-}
-
 }  // namespace
-
-void validate(const ServerOptions& o) {
-  auto finite_positive = [](double v, const char* name) {
-    if (!std::isfinite(v) || v <= 0.0) throw std::invalid_argument(std::string(name) + " must be a finite number > 0");
-  };
-  finite_positive(o.rtf, "--rtf");
-  if (o.rtf > 1000.0) throw std::invalid_argument("--rtf must be at most 1000");
-  if (!std::isfinite(o.duration_s) || o.duration_s < 0.0) {
-    throw std::invalid_argument("--duration must be a finite number >= 0");
-  }
-  finite_positive(o.wait_robots_timeout_s, "--wait-robots-timeout");
-  finite_positive(o.wait_truth_readers_timeout_s, "--wait-truth-readers-timeout");
-  finite_positive(o.lockstep_timeout_s, "--lockstep-timeout");
-  finite_positive(o.progress_period_s, "--progress-period");
-  if (o.sensor_threads > 64) throw std::invalid_argument("--sensor-threads must be 0..64");
-  if (o.wait_robots < 0 || o.wait_robots > 10'000) throw std::invalid_argument("--wait-robots must be 0..10000");
-  if (o.wait_truth_readers < 0 || o.wait_truth_readers > 1'000) {
-    throw std::invalid_argument("--wait-truth-readers must be 0..1000");
-  }
-}
 
 struct SimServer::Impl {
   Impl(scenario::Scenario sc, ServerOptions opt, wire::ShutdownSignal& stop)
@@ -86,7 +61,10 @@ struct SimServer::Impl {
         pacer(options.rtf, kMaxRealtimeLag_s),
         stall(kStallThreshold_s, kStallGrace_s),
         issues(kReportPeriod_s),
+        report_period(kReportPeriod_s),
+        progress_period(options.progress_period_s),
         faults(options.faults),
+        fault_file(options.fault_file),
         waitset(participant),
         presence(participant, std::string(wire::kFleetRobotsTopic), wire::Profile::kPresence),
         truth_writer(participant, std::string(wire::kSimTruthTopic), wire::Profile::kTruth),
@@ -111,7 +89,7 @@ struct SimServer::Impl {
     handle_presence();
     wait_for_truth_readers();
     wait_for_robots();
-    start_wall = last_progress = last_report = Clock::now();
+    start_wall = Clock::now();
     pacer.start(0.0, world.time_s());
     while (!shutdown.requested() && !duration_reached()) {
       handle_presence();
@@ -131,6 +109,7 @@ struct SimServer::Impl {
 
   bool lockstep() const { return options.clock == ClockMode::kLockstep; }
   bool duration_reached() const { return options.duration_s > 0.0 && world.time_s() >= options.duration_s - 1e-9; }
+  double wall_s() const { return seconds_since(start_wall); }
 
   // lockstep: sense every robot at the frame boundary, wait for their answers, apply them, step
   void lockstep_frame() {
@@ -151,17 +130,16 @@ struct SimServer::Impl {
   void realtime_frame() {
     for (long s = 0; s < steps_per_frame && !shutdown.requested(); ++s) {
       const auto t0 = Clock::now();
-      std::vector<std::uint32_t> due;
-      for (std::uint32_t id : all_link_ids()) {
-        if (phases.phase_of(id) == s) due.push_back(id);
-      }
+      auto at_step = [&](const std::vector<std::uint32_t>& ids) {
+        std::vector<std::uint32_t> due;
+        for (std::uint32_t id : ids) {
+          if (phases.phase_of(id) == s) due.push_back(id);
+        }
+        return due;
+      };
       if (s == 0) apply_overrides();
-      for (std::uint32_t id : due) apply_command(id);
-      std::vector<std::uint32_t> sensed;
-      for (std::uint32_t id : registry.online_ids()) {
-        if (phases.phase_of(id) == s) sensed.push_back(id);
-      }
-      send_frames(sensed);
+      for (std::uint32_t id : at_step(all_link_ids())) apply_command(id);
+      send_frames(at_step(registry.online_ids()));
       if (s == 0) publish_truth();
       world.step();
       busy_s += seconds_since(t0);
@@ -192,7 +170,7 @@ struct SimServer::Impl {
                      [](const Announced& a, const Announced& b) { return a.read.robot_id < b.read.robot_id; });
     for (const Announced& a : announced) on_presence(a.read, a.info);
     // liveliness: an owner whose presence writer is no longer matched is gone, unless the silence was ours
-    if (stall.in_grace(seconds_since(start_wall))) return;
+    if (stall.in_grace(wall_s())) return;
     std::vector<Guid> live;
     for (dds_instance_handle_t h : presence.matched_publications()) {
       if (auto who = presence.publication_identity(h)) live.push_back(who->writer);
@@ -240,11 +218,7 @@ struct SimServer::Impl {
     registry.set_body(id);
     links.emplace(id, std::make_unique<RobotLink>(participant, id, scenario.physics.watchdog_s));
     links.at(id)->wheels.attach_to(waitset.handle());
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "spawned at %s (%.2f, %.2f, %.0f deg) for pid %u",
-                  std::string(spawn_source_text(plan.source)).c_str(), plan.pose->x_m, plan.pose->y_m,
-                  plan.pose->yaw_rad * 180.0 / M_PI, p.pid);
-    emit(picket_msg_EVENT_SPAWNED, id, p.session, robot_name(id), buf);
+    emit(picket_msg_EVENT_SPAWNED, id, p.session, robot_name(id), spawn_text(plan, p.pid));
   }
 
   // ---- commands: admission by DDS identity, the gate, the watchdog, the answer ledger
@@ -263,7 +237,10 @@ struct SimServer::Impl {
           const Guid sender = who ? who->participant : Guid{};
           const Admission a = admit_command(owner, sender, c.session, c.left_rad_s, c.right_rad_s,
                                             scenario.physics.max_wheel_speed_rad_s);
-          if (a.issue) note_issue(id, *a.issue, sender, c);
+          if (a.issue) {
+            const auto due = issues.count(id, *a.issue, wire::guid_text(sender), wall_s());
+            if (due) report_issue(*due, QuotedCommand{c.left_rad_s, c.right_rad_s, c.answers_frame});
+          }
           if (!a.apply) continue;
           link.watchdog.accept(a.gated.left_rad_s, a.gated.right_rad_s, now_s);
           link.ledger.on_answer(c.answers_frame, samples.info(i).source_timestamp);
@@ -272,39 +249,16 @@ struct SimServer::Impl {
     }
   }
 
-  void note_issue(std::uint32_t id, CommandIssue issue, const Guid& sender, const picket_msg_WheelCommand& c) {
-    const auto report = issues.count(id, issue, wire::guid_text(sender), seconds_since(start_wall));
-    if (report) report_issue(*report, &c);
-  }
-
   // one line (and event) per robot and issue: the first at once, then at most one per report period
-  void report_issue(const CommandIssueLog::Report& r, const picket_msg_WheelCommand* first) {
+  void report_issue(const CommandIssueLog::Report& r, const std::optional<QuotedCommand>& first) {
+    const std::string detail = issue_detail(r, first, scenario.physics.max_wheel_speed_rad_s);
+    const auto kind = event_kind_of(r.issue);
+    if (!kind) {
+      spdlog::debug("robot {}: {}", r.robot_id, detail);
+      return;
+    }
     const RobotRecord* owner = registry.find(r.robot_id);
-    const std::uint64_t session = owner != nullptr ? owner->session : 0;
-    char buf[160];
-    std::string detail;
-    if (r.issue == CommandIssue::kNonFinite && first != nullptr) {
-      std::snprintf(buf, sizeof buf, "non-finite command (%g, %g) for frame %llu rejected", first->left_rad_s,
-                    first->right_rad_s, static_cast<unsigned long long>(first->answers_frame));
-      detail = buf;
-    } else if (r.issue == CommandIssue::kClamped && first != nullptr) {
-      std::snprintf(buf, sizeof buf, "command (%g, %g) clamped to +-%g rad/s", first->left_rad_s, first->right_rad_s,
-                    scenario.physics.max_wheel_speed_rad_s);
-      detail = buf;
-    } else {
-      detail = std::to_string(r.count) + " command(s) " + std::string(command_issue_name(r.issue)) +
-               (r.issue == CommandIssue::kClamped ? " (clamped)" : " (refused)");
-    }
-    detail += "; from " + senders_text(r.senders);
-    switch (r.issue) {
-      case CommandIssue::kNonFinite: emit(picket_msg_EVENT_COMMAND_REJECTED, r.robot_id, session, robot_name(r.robot_id), detail); break;
-      case CommandIssue::kClamped: emit(picket_msg_EVENT_COMMAND_CLAMPED, r.robot_id, session, robot_name(r.robot_id), detail); break;
-      case CommandIssue::kForeign:
-      case CommandIssue::kWrongSession:
-        emit(picket_msg_EVENT_COMMAND_FOREIGN, r.robot_id, session, robot_name(r.robot_id), detail);
-        break;
-      case CommandIssue::kNoOwner: spdlog::debug("robot {}: {}", r.robot_id, detail); break;
-    }
+    emit(*kind, r.robot_id, owner != nullptr ? owner->session : 0, robot_name(r.robot_id), detail);
   }
 
   // at the robot's frame: the command that stands (or zero, by the watchdog) goes to the wheels
@@ -361,8 +315,7 @@ struct SimServer::Impl {
     for (const std::uint32_t id : ids) {
       RobotLink& link = *links.at(id);
       if (!link.linked()) continue;
-      const double drop_pct = faults.for_robot(id).drop_pct;
-      if (drop_pct > 0.0 && drops_frame(id, drop_pct)) {
+      if (frame_withheld(scenario.seed, id, frame, faults.for_robot(id).drop_pct)) {
         ++link.frames_dropped;
         continue;
       }
@@ -385,112 +338,63 @@ struct SimServer::Impl {
       }
     }
     const double latency_ms = faults.for_robot(id).latency_ms;
-    if (latency_ms > 0.0) {
-      DelayedFrame d;
-      d.due = Clock::now() +
-              std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(latency_ms));
-      d.sonar = s;
-      d.frame = frame;
-      d.sim_time_ns = t_ns;
+    if (latency_ms <= 0.0) {
       if (view != nullptr) {
-        d.has_rgbd = true;
-        d.intrinsics = to_intrinsics(camera.model());
-        d.rgb = view->frame.rgb;
-        d.depth_mm = view->frame.depth_mm;
+        link.send_rgbd(frame, t_ns, to_intrinsics(camera.model()), view->frame.rgb, view->frame.depth_mm);
       }
-      link.delayed.push_back(std::move(d));
+      link.send_sonar(s);
       return;
     }
+    DelayedFrame d;
+    d.due = Clock::now() +
+            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(latency_ms));
+    d.sonar = s;
+    d.frame = frame;
+    d.sim_time_ns = t_ns;
     if (view != nullptr) {
-      link.rgbd.write(
-          to_rgbd_sample(id, frame, t_ns, to_intrinsics(camera.model()), view->frame.rgb, view->frame.depth_mm));
+      d.has_rgbd = true;
+      d.intrinsics = to_intrinsics(camera.model());
+      d.rgb = view->frame.rgb;
+      d.depth_mm = view->frame.depth_mm;
     }
-    send_sonar(link, s);
-  }
-
-  // the sonar goes last: robots decide on the sonar frame, so the image is already there; the clock is
-  // read before the write, which returns only after local delivery (a robot may have answered by then)
-  static void send_sonar(RobotLink& link, const picket_msg_SonarScan& s) {
-    link.ledger.on_published(s.frame, dds_time());
-    link.sonar.write(s);
+    link.hold(std::move(d));
   }
 
   // Sends the delayed frames that are due; returns the wall seconds until the next one (or `cap_s`).
   double send_due_frames(double cap_s) {
     const auto now = Clock::now();
     double next_s = cap_s;
-    for (auto& [id, link_ptr] : links) {
-      RobotLink& link = *link_ptr;
-      while (!link.delayed.empty() && link.delayed.front().due <= now) {
-        const DelayedFrame& d = link.delayed.front();
-        if (d.has_rgbd) link.rgbd.write(to_rgbd_sample(id, d.frame, d.sim_time_ns, d.intrinsics, d.rgb, d.depth_mm));
-        send_sonar(link, d.sonar);
-        link.delayed.pop_front();
-      }
-      if (!link.delayed.empty()) {
-        next_s = std::min(next_s, std::chrono::duration<double>(link.delayed.front().due - now).count());
+    for (auto& [id, link] : links) {
+      if (const auto next = link->send_due(now)) {
+        next_s = std::min(next_s, std::chrono::duration<double>(*next - now).count());
       }
     }
     return next_s;
   }
 
-  // deterministic from the scenario seed, the robot and the frame: the same frames drop in every run
-  bool drops_frame(std::uint32_t id, double pct) const {
-    const std::uint64_t z = derive_seed(derive_seed(scenario.seed, id), frame);
-    return static_cast<double>(z >> 11) * 0x1.0p-53 * 100.0 < pct;
-  }
-
   // ---- truth for frame k, and collision events for contacts that began
   void publish_truth() {
-    TruthFrame t;
-    std::map<std::string, std::uint32_t> robot_of;  // body name -> robot id, for collision events
-    for (BodyState& b : world.bodies()) {
-      if (b.kind == BodyKind::kRobot) robot_of[b.name] = b.robot_id;
-      const bool moving = b.kind == BodyKind::kRobot || b.kind == BodyKind::kIntruder || moving_obstacles.count(b.name) != 0;
-      if (moving || frame == 0) t.bodies.push_back(std::move(b));
-    }
+    TruthBodies bodies = truth_bodies(world.bodies(), moving_obstacles, frame);
     std::vector<BodyPair> recorded;
     for (const ContactEvent& c : world.take_contacts()) recorded.emplace_back(c.body_a_name, c.body_b_name);
     const ContactUpdate contacts = onsets.update(recorded);
     for (const BodyPair& p : contacts.onsets) {
-      const auto a = robot_of.find(p.first), b = robot_of.find(p.second);
-      const std::uint32_t robot = a != robot_of.end() ? a->second : (b != robot_of.end() ? b->second : 0);
-      emit(picket_msg_EVENT_COLLISION, robot, 0, p.first + "," + p.second, p.first + " touched " + p.second);
+      emit(picket_msg_EVENT_COLLISION, bodies.robot_in(p), 0, p.first + "," + p.second, p.first + " touched " + p.second);
     }
-    for (const auto& [id, link_ptr] : links) t.robots.push_back(status_of(id, *link_ptr));
+    TruthFrame t;
+    t.bodies = std::move(bodies.carried);
+    for (const auto& [id, link] : links) {
+      t.robots.push_back(robot_status(*link, registry.find(id), issues.totals(id), faults.for_robot(id)));
+    }
     t.frame = frame;
     t.sim_time_ns = to_ns(world.time_s());
-    t.wall_time_s = seconds_since(start_wall);
+    t.wall_time_s = wall_s();
     t.rtf = t.wall_time_s > 0.0 ? world.time_s() / t.wall_time_s : 0.0;
     t.scenario = &scenario.name;
     t.views = &views;
     t.contacts = &contacts.touching;
     truth_writer.write(truth_message.build(t));
     views.clear();
-  }
-
-  RobotStatus status_of(std::uint32_t id, const RobotLink& l) const {
-    const RobotRecord* rec = registry.find(id);
-    RobotStatus r;
-    r.robot_id = id;
-    r.online = rec != nullptr && rec->online;
-    r.session = rec != nullptr ? rec->session : 0;
-    r.frames_published = l.ledger.frames_published();
-    r.frames_answered = l.ledger.frames_answered();
-    r.frames_late = l.ledger.frames_late();
-    r.last_answered_frame = l.ledger.last_answered_frame();
-    r.last_latency_ms = l.ledger.last_latency_ms();
-    r.commands_rejected = static_cast<std::uint32_t>(issues.total(id, CommandIssue::kNonFinite));
-    r.commands_clamped = static_cast<std::uint32_t>(issues.total(id, CommandIssue::kClamped));
-    r.commands_foreign = static_cast<std::uint32_t>(issues.total(id, CommandIssue::kForeign) +
-                                                    issues.total(id, CommandIssue::kWrongSession));
-    r.presence_refused = rec != nullptr ? rec->presence_refused : 0;
-    r.watchdog_stopped = l.watchdog_stopped;
-    r.left_rad_s = l.applied_left;
-    r.right_rad_s = l.applied_right;
-    r.frames_dropped = l.frames_dropped;
-    r.injected_latency_ms = static_cast<float>(faults.for_robot(id).latency_ms);
-    return r;
   }
 
   // ---- waiting: every wait beats the stall guard and sends delayed frames on time
@@ -503,7 +407,7 @@ struct SimServer::Impl {
   }
 
   void beat(double waited_s) {
-    if (!stall.beat(seconds_since(start_wall), waited_s)) return;
+    if (!stall.beat(wall_s(), waited_s)) return;
     spdlog::warn("the sim itself stalled for {:.1f} s (paused or starved): robots are not declared offline for "
                  "its silence for {:.1f} s; realtime resumes from now", stall.last_stall_s(), kStallGrace_s);
     emit(picket_msg_EVENT_HEALTH, 0, 0, "stall",
@@ -512,11 +416,11 @@ struct SimServer::Impl {
 
   // lockstep: until every online robot answered its newest frame (and got any delayed one), or the timeout
   void wait_for_answers() {
-    barrier.open(seconds_since(start_wall));
+    barrier.open(wall_s());
     for (;;) {
       drain_commands();
       if (awaited().empty() || shutdown.requested()) return;
-      const double left_s = barrier.remaining_s(seconds_since(start_wall));
+      const double left_s = barrier.remaining_s(wall_s());
       if (left_s <= 0.0) break;
       wait(left_s);
       handle_presence();
@@ -529,6 +433,7 @@ struct SimServer::Impl {
     }
   }
 
+  // the online robots that owe an answer, or are owed a held frame
   std::vector<std::uint32_t> awaited() const {
     std::vector<std::pair<std::uint32_t, const AnswerLedger*>> online;
     std::vector<std::uint32_t> held;
@@ -545,17 +450,13 @@ struct SimServer::Impl {
 
   // realtime: sleep (reading commands as they come) until the wall clock catches up with sim time
   void pace() {
-    const double behind_s = pacer.resync(world.time_s(), seconds_since(start_wall));
-    if (behind_s > 0.0) {
-      ++resyncs;
-      dropped_wall_s += behind_s;
-    }
+    health_ledger.on_resync(pacer.resync(world.time_s(), wall_s()));
     for (;;) {
-      const double ahead_s = pacer.wait_s(world.time_s(), seconds_since(start_wall));
+      const double ahead_s = pacer.wait_s(world.time_s(), wall_s());
       if (ahead_s <= 0.0 || shutdown.requested()) return;
       wait(ahead_s);
       drain_commands();
-      if (stall.in_grace(seconds_since(start_wall))) pacer.resync(world.time_s(), seconds_since(start_wall));
+      if (stall.in_grace(wall_s())) pacer.resync(world.time_s(), wall_s());
     }
   }
 
@@ -596,95 +497,61 @@ struct SimServer::Impl {
 
   // ---- health and command issues: at most one line per kind per period, as warnings and sim/events
   void report(bool force) {
-    if (!force && seconds_since(last_report) < kReportPeriod_s) return;
-    last_report = Clock::now();
-    for (const CommandIssueLog::Report& r : issues.due(seconds_since(start_wall))) report_issue(r, nullptr);
-    reload_faults();
-    const std::vector<std::string> ode = OdeLibrary::take_messages();
-    if (!ode.empty()) health("ode", std::to_string(ode.size()) + " ODE message(s); last: " + ode.back());
+    if (!report_period.due(wall_s(), force)) return;
+    for (const CommandIssueLog::Report& r : issues.due(wall_s())) report_issue(r, std::nullopt);
+    const FaultFileWatch::Change change = fault_file.poll(faults);
+    if (!change.error.empty()) spdlog::warn("fault file not applied: {}", change.error);
+    if (change.faults) {
+      faults = *change.faults;
+      spdlog::warn("sensor faults now: {}", faults.describe());
+      emit(picket_msg_EVENT_FAULT, 0, 0, "sensors", "injected: " + faults.describe());
+    }
+    health(HealthLedger::ode_messages(OdeLibrary::take_messages()));
+    auto check_writes = [this](const auto& w) {
+      health(health_ledger.failed_writes(w.topic_name(), w.failed_writes(), wire::return_code_name(w.last_error())));
+    };
     check_writes(truth_writer);
     check_writes(event_writer);
     for (auto& [id, l] : links) {
       check_writes(l->sonar);
       check_writes(l->rgbd);
     }
-    if (world.dropped_contacts() > reported_dropped_contacts) {
-      health("contacts", std::to_string(world.dropped_contacts() - reported_dropped_contacts) +
-                             " contact record(s) dropped (nobody took them)");
-      reported_dropped_contacts = world.dropped_contacts();
-    }
-    if (resyncs > 0) {
-      health("realtime", "behind realtime " + std::to_string(resyncs) + " time(s), " +
-                             std::to_string(dropped_wall_s) + " s not caught up (resumed from now)");
-      resyncs = 0;
-      dropped_wall_s = 0.0;
-    }
+    health(health_ledger.dropped_contacts(world.dropped_contacts()));
+    health(health_ledger.take_resyncs());
   }
 
-  template <class T>
-  void check_writes(const wire::Writer<T>& w) {
-    std::uint64_t& seen = reported_failed_writes[w.topic_name()];
-    if (w.failed_writes() == seen) return;
-    const std::uint64_t n = w.failed_writes() - seen;
-    seen = w.failed_writes();
-    health("writes:" + w.topic_name(), std::to_string(n) + " write(s) failed on " + w.topic_name() + " (last " +
-                                           wire::return_code_name(w.last_error()) + ")");
+  void health(const std::optional<HealthNote>& note) {
+    if (!note) return;
+    spdlog::warn("health {}: {}", note->subject, note->detail);
+    emit(picket_msg_EVENT_HEALTH, 0, 0, note->subject, note->detail, /*logged=*/true);
   }
-
-  void health(const std::string& subject, const std::string& detail) {
-    spdlog::warn("health {}: {}", subject, detail);
-    emit(picket_msg_EVENT_HEALTH, 0, 0, subject, detail, /*logged=*/true);
-  }
-
-  // the fault file replaces every injected fault when its contents change; a bad file keeps the old ones
-  void reload_faults() {
-    if (options.fault_file.empty()) return;
-    std::error_code ec;
-    const auto mtime = std::filesystem::last_write_time(options.fault_file, ec);
-    if (ec || mtime == fault_file_mtime) return;
-    fault_file_mtime = mtime;
-    try {
-      SensorFaults next = SensorFaults::parse_file(read_text(options.fault_file), options.fault_file);
-      if (next == faults) return;
-      faults = std::move(next);
-      spdlog::warn("sensor faults now: {}", faults.describe());
-      emit(picket_msg_EVENT_FAULT, 0, 0, "sensors", "injected: " + faults.describe());
-    } catch (const std::exception& e) {
-      spdlog::warn("fault file not applied: {}", e.what());
-    }
-  }
-
-  static std::string read_text(const std::string& path);
 
   void progress(bool force) {
-    if (!force && seconds_since(last_progress) < options.progress_period_s) return;
-    last_progress = Clock::now();
-    const double wall = seconds_since(start_wall);
-    // frames sent and answered since the last progress line, over every robot
-    std::uint64_t sent = 0, answered = 0;
+    if (!progress_period.due(wall_s(), force)) return;
+    const double wall = wall_s();
+    FrameCounts totals;
     for (const auto& [id, l] : links) {
-      sent += l->ledger.frames_published();
-      answered += l->ledger.frames_answered();
+      totals.sent += l->ledger.frames_published();
+      totals.answered += l->ledger.frames_answered();
     }
-    const std::uint64_t d_sent = sent - progress_sent, d_answered = answered - progress_answered;
-    progress_sent = sent;
-    progress_answered = answered;
+    const FrameCounts d = progress_meter.since_last(totals);
     spdlog::info("t {:.1f} s sim, frame {}, rtf {:.2f}x, robots online {}/{}, answered {}/{} frames", world.time_s(),
                  frame, wall > 0 ? world.time_s() / wall : 0.0, registry.online_ids().size(), links.size(),
-                 d_answered, d_sent);
+                 d.answered, d.sent);
   }
 
   RunStats finish() {
     progress(true);
     report(true);
     stats.sim_time_s = world.time_s();
-    stats.wall_time_s = seconds_since(start_wall);
+    stats.wall_time_s = wall_s();
     stats.rtf = stats.wall_time_s > 0 ? stats.sim_time_s / stats.wall_time_s : 0.0;
     stats.mean_frame_cost_ms = stats.frames > 0 ? 1000.0 * busy_s / static_cast<double>(stats.frames) : 0.0;
     for (const auto& [id, l] : links) {
-      stats.rejected += issues.total(id, CommandIssue::kNonFinite);
-      stats.clamped += issues.total(id, CommandIssue::kClamped);
-      stats.foreign += issues.total(id, CommandIssue::kForeign) + issues.total(id, CommandIssue::kWrongSession);
+      const IssueTotals n = issues.totals(id);
+      stats.rejected += n.rejected;
+      stats.clamped += n.clamped;
+      stats.foreign += n.foreign;
     }
     emit(picket_msg_EVENT_SIM_STOPPING, 0, 0, scenario.name,
          shutdown.requested() ? "stopped by signal" : "duration reached");
@@ -726,9 +593,13 @@ struct SimServer::Impl {
   RealtimePacer pacer;
   StallGuard stall;
   CommandIssueLog issues;
+  Periodic report_period;
+  Periodic progress_period;
+  ProgressMeter progress_meter;
+  HealthLedger health_ledger;
   ContactOnsets onsets;
   SensorFaults faults;
-  std::filesystem::file_time_type fault_file_mtime{};
+  FaultFileWatch fault_file;
   FleetRegistry registry;
   std::set<std::string> moving_obstacles;
   std::vector<ViewTruth> views;  // camera truth since the last truth frame
@@ -742,28 +613,10 @@ struct SimServer::Impl {
   std::map<std::uint32_t, std::unique_ptr<RobotLink>> links;
   std::uint64_t frame{0};
   std::uint64_t event_seq{0};
-  std::uint64_t progress_sent{0};      // frames published, at the last progress line
-  std::uint64_t progress_answered{0};  // frames answered, at the last progress line
-  std::map<std::string, std::uint64_t> reported_failed_writes;  // topic -> failed writes already reported
-  std::uint64_t reported_dropped_contacts{0};
-  std::uint64_t resyncs{0};       // realtime resyncs since the last report
-  double dropped_wall_s{0.0};     // wall seconds they gave up
-  double busy_s{0.0};             // wall time spent in physics, sensors and publishing
+  double busy_s{0.0};  // wall time spent in physics, sensors and publishing
   RunStats stats;
   Clock::time_point start_wall{Clock::now()};
-  Clock::time_point last_progress{Clock::now()};
-  Clock::time_point last_report{Clock::now()};
 };
-
-std::string SimServer::Impl::read_text(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) throw std::invalid_argument(path + ": cannot be read");
-  std::string text;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
-  std::fclose(f);
-  return text;
-}
 
 SimServer::SimServer(scenario::Scenario scenario, ServerOptions options, wire::ShutdownSignal& shutdown)
     : impl_(std::make_unique<Impl>(std::move(scenario), std::move(options), shutdown)) {}

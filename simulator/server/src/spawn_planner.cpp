@@ -1,5 +1,8 @@
 #include "picket/sim/spawn_planner.hpp"
 
+#include <cmath>
+#include <cstdio>
+
 namespace picket::sim {
 
 SpawnPlan SpawnPlanner::plan(std::uint32_t robot_id, const std::optional<scenario::Pose2>& asked,
@@ -35,6 +38,15 @@ std::string_view spawn_source_text(SpawnSource source) {
     case SpawnSource::kSpawnPoint: return "a free spawn point";
   }
   return "a free place";
+}
+
+std::string spawn_text(const SpawnPlan& plan, std::uint32_t pid) {
+  if (!plan.pose) return "not spawned: " + plan.failure;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "spawned at %s (%.2f, %.2f, %.0f deg) for pid %u",
+                std::string(spawn_source_text(plan.source)).c_str(), plan.pose->x_m, plan.pose->y_m,
+                plan.pose->yaw_rad * 180.0 / M_PI, pid);
+  return buf;
 }
 
 }  // namespace picket::sim

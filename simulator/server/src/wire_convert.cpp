@@ -14,6 +14,17 @@ picket_msg_BodyKind to_wire(BodyKind kind) {
   return picket_msg_BODY_OBSTACLE;
 }
 
+std::optional<picket_msg_EventKind> event_kind_of(CommandIssue issue) {
+  switch (issue) {
+    case CommandIssue::kNonFinite: return picket_msg_EVENT_COMMAND_REJECTED;
+    case CommandIssue::kClamped: return picket_msg_EVENT_COMMAND_CLAMPED;
+    case CommandIssue::kForeign:
+    case CommandIssue::kWrongSession: return picket_msg_EVENT_COMMAND_FOREIGN;
+    case CommandIssue::kNoOwner: return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 picket_msg_SimEvent to_wire(const EventRecord& event) {
   picket_msg_SimEvent e{};
   e.seq = event.seq;

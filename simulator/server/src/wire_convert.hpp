@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "picket/render/renderer.hpp"
+#include "picket/sim/command_gate.hpp"
 #include "picket/sim/contact_onsets.hpp"
 #include "picket/sim/sonar.hpp"
 #include "picket/sim/world.hpp"
@@ -87,6 +88,8 @@ struct OverrideRead {
 
 // The body kind as the IDL enum.
 picket_msg_BodyKind to_wire(BodyKind kind);
+// The event a command issue is reported as; none for kNoOwner (a debug line only).
+std::optional<picket_msg_EventKind> event_kind_of(CommandIssue issue);
 // An event sample borrowing the record's strings.
 picket_msg_SimEvent to_wire(const EventRecord& event);
 // Robot `robot_id`'s sonar sample for `frame` at `sim_time_ns`, with its odometry when known.

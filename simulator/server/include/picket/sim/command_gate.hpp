@@ -50,6 +50,13 @@ struct Admission {
 Admission admit_command(const RobotRecord* owner, const Guid& sender_participant, std::uint64_t session,
                         double left_rad_s, double right_rad_s, double max_wheel_speed_rad_s);
 
+// one robot's refused and clamped commands so far, as sim/truth and the run's counters count them
+struct IssueTotals {
+  std::uint64_t rejected{0};  // non-finite
+  std::uint64_t clamped{0};   // applied clamped
+  std::uint64_t foreign{0};   // not from the owner, or from the owner with another session
+};
+
 // Command issues counted per robot, issue and sender, and reported at a bounded rate: the first of a
 // kind at once, then at most one summary per period (a NaN flood is one line a second, not one a command).
 class CommandIssueLog {
@@ -68,6 +75,8 @@ class CommandIssueLog {
   std::vector<Report> due(double now_s);
   // Every issue of this kind for this robot so far.
   std::uint64_t total(std::uint32_t robot_id, CommandIssue issue) const;
+  // Every issue of this robot so far, by what sim/truth counts.
+  IssueTotals totals(std::uint32_t robot_id) const;
   // Every issue of this kind for this robot from `sender` so far.
   std::uint64_t total_from(std::uint32_t robot_id, CommandIssue issue, const std::string& sender) const;
 

@@ -68,4 +68,21 @@ class FramePhases {
   long steps_;
 };
 
+// Something done at most once per wall-clock period (progress lines, health reports), or when forced.
+class Periodic {
+ public:
+  explicit Periodic(double period_s) : period_s_(period_s) {}
+  // True when the period has passed since the last time it was due (counted from wall time 0), or when
+  // forced; it then counts from `wall_s` again.
+  bool due(double wall_s, bool force = false) {
+    if (!force && wall_s - last_s_ < period_s_) return false;
+    last_s_ = wall_s;
+    return true;
+  }
+
+ private:
+  double period_s_;
+  double last_s_{0.0};
+};
+
 }  // namespace picket::sim

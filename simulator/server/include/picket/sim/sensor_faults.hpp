@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
@@ -49,6 +50,31 @@ class SensorFaults {
   };
   SensorFault all_;
   std::map<std::uint32_t, Override> robots_;
+};
+
+// True when robot `robot_id`'s frame `frame` is withheld at `drop_pct` percent: deterministic from the
+// scenario seed, the robot and the frame, so the same frames drop in every run.
+bool frame_withheld(std::uint64_t scenario_seed, std::uint32_t robot_id, std::uint64_t frame, double drop_pct);
+
+// The whole text of a file; throws std::invalid_argument "<path>: cannot be read".
+std::string read_text(const std::string& path);
+
+// The fault file, re-read when its modification time changes; a bad file keeps the faults in force.
+class FaultFileWatch {
+ public:
+  explicit FaultFileWatch(std::string path) : path_(std::move(path)) {}
+  // what a check found
+  struct Change {
+    std::optional<SensorFaults> faults;  // new faults that replace `current`
+    std::string error;                   // why a changed file was not applied (empty: no error)
+  };
+  // Checks the file: nothing when there is none, it did not change since the last check, or it says what
+  // `current` says; else its faults, or why they cannot be applied.
+  Change poll(const SensorFaults& current);
+
+ private:
+  std::string path_;
+  std::filesystem::file_time_type mtime_{};
 };
 
 }  // namespace picket::sim

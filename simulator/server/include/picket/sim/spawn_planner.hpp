@@ -41,4 +41,7 @@ class SpawnPlanner {
 // "its scenario pose", "the pose it asked for", "a free spawn point" (for events)
 std::string_view spawn_source_text(SpawnSource source);
 
+// "spawned at a free spawn point (1.00, 2.00, 90 deg) for pid 42" (the event of a plan with a pose)
+std::string spawn_text(const SpawnPlan& plan, std::uint32_t pid);
+
 }  // namespace picket::sim
