@@ -7,15 +7,17 @@
 
 #include <cmath>
 
+#include "world_builders.hpp"
+
 namespace {
 
 using picket::scenario::Intruder;
-using picket::scenario::Obstacle;
 using picket::scenario::Scenario;
 using picket::sim::CameraRig;
 using picket::sim::CameraView;
 using picket::sim::Pose2;
 using picket::sim::World;
+using picket::test::intruder_at;
 
 constexpr double kIntruderLength = 0.45;
 
@@ -23,17 +25,11 @@ constexpr double kIntruderLength = 0.45;
 Scenario intruder_ahead() {
   Scenario scenario;
   scenario.name = "camera";
-  Intruder green;
-  green.name = "green";
-  green.color = {20, 200, 30};
-  green.start = Pose2{10.0, 10.0, 0.0};
+  Intruder green = intruder_at("green", Pose2{10.0, 10.0, 0.0}, {20, 200, 30});
   green.length_m = kIntruderLength;
   scenario.intruders.push_back(green);
-  Intruder blue;
-  blue.name = "blue";
-  blue.color = {20, 30, 220};
-  blue.start = Pose2{5.0, 4.0, 0.0};  // due south of the robot: outside a 57 deg view
-  scenario.intruders.push_back(blue);
+  // due south of the robot: outside a 57 deg view
+  scenario.intruders.push_back(intruder_at("blue", Pose2{5.0, 4.0, 0.0}, {20, 30, 220}));
   return scenario;
 }
 
@@ -91,13 +87,7 @@ TEST_CASE("an intruder straight ahead is visible at its distance", "[camera]") {
 
 TEST_CASE("an intruder hidden behind an obstacle shows no pixels", "[camera]") {
   Scenario scenario = intruder_ahead();
-  Obstacle screen;
-  screen.name = "screen";
-  screen.pose = Pose2{7.5, 10.0, 0.0};
-  screen.size_x_m = 0.3;
-  screen.size_y_m = 2.0;
-  screen.height_m = 1.5;
-  scenario.obstacles.push_back(screen);
+  scenario.obstacles.push_back(picket::test::box_obstacle("screen", 7.5, 10.0, 0.3, 2.0, 1.5));
   World world(scenario);
   world.add_robot(1, Pose2{5.0, 10.0, 0.0});
   world.step();

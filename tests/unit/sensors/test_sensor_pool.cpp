@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "world_builders.hpp"
+
 namespace {
 
 using picket::scenario::Scenario;
@@ -31,10 +33,7 @@ constexpr double kArena_m = 24.0;
 // a cluttered arena with two intruders and sonar and camera noise on, so every reading depends on
 // each robot's own noise stream being drawn in its own order
 Scenario busy_scenario() {
-  Scenario scenario;
-  scenario.name = "sensor_pool";
-  scenario.arena.size_x_m = kArena_m;
-  scenario.arena.size_y_m = kArena_m;
+  Scenario scenario = picket::test::open_arena("sensor_pool", kArena_m, kArena_m);
   scenario.sonar.noise = true;
   scenario.camera.depth_noise = true;
   scenario.camera.color_noise = true;
@@ -50,11 +49,10 @@ Scenario busy_scenario() {
     scenario.obstacles.push_back(o);
   }
   for (const char* name : {"green", "blue"}) {
-    picket::scenario::Intruder intruder;
-    intruder.name = name;
-    intruder.color = name[0] == 'g' ? picket::scenario::Color{20, 200, 30} : picket::scenario::Color{20, 30, 220};
-    intruder.start = Pose2{name[0] == 'g' ? 6.0 : 18.0, kArena_m / 2.0, 0.0};
-    scenario.intruders.push_back(intruder);
+    const bool green = name[0] == 'g';
+    scenario.intruders.push_back(picket::test::intruder_at(name, Pose2{green ? 6.0 : 18.0, kArena_m / 2.0, 0.0},
+                                                           green ? picket::scenario::Color{20, 200, 30}
+                                                                 : picket::scenario::Color{20, 30, 220}));
   }
   return scenario;
 }

@@ -8,36 +8,25 @@
 #include <cmath>
 #include <numbers>
 
+#include "world_builders.hpp"
+
 namespace {
 
-using picket::scenario::Obstacle;
 using picket::scenario::Scenario;
 using picket::sim::kPioneerSonars;
 using picket::sim::Pose2;
 using picket::sim::Sonar;
 using picket::sim::SonarScan;
 using picket::sim::World;
+using picket::test::box_obstacle;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kCentre = 15.0;  // the robot stands in the middle of a 30 m arena: walls 15 m away
 
-Obstacle slab(const std::string& name, double cx, double cy, double sx, double sy) {
-  Obstacle o;
-  o.name = name;
-  o.pose = Pose2{cx, cy, 0.0};
-  o.size_x_m = sx;
-  o.size_y_m = sy;
-  o.height_m = 1.0;
-  return o;
-}
-
 // a 30 x 30 arena with a 10 m long slab whose near face is `distance_m` ahead of (15, 15)
 Scenario wall_ahead(double distance_m) {
-  Scenario scenario;
-  scenario.name = "sonar";
-  scenario.arena.size_x_m = 30.0;
-  scenario.arena.size_y_m = 30.0;
-  scenario.obstacles.push_back(slab("slab", kCentre + distance_m + 0.1, kCentre, 0.2, 10.0));
+  Scenario scenario = picket::test::open_arena("sonar", 30.0, 30.0);
+  scenario.obstacles.push_back(box_obstacle("slab", kCentre + distance_m + 0.1, kCentre, 0.2, 10.0));
   return scenario;
 }
 
@@ -111,7 +100,7 @@ TEST_CASE("nothing within the maximum range gives no echo", "[sonar]") {
 TEST_CASE("a side sonar sees a side wall", "[sonar]") {
   Scenario scenario = wall_ahead(20.0);  // slab out of the way (outside the arena's 5 m reach)
   scenario.obstacles.clear();
-  scenario.obstacles.push_back(slab("left_wall", kCentre, kCentre + 1.0 + 0.1, 10.0, 0.2));
+  scenario.obstacles.push_back(box_obstacle("left_wall", kCentre, kCentre + 1.0 + 0.1, 10.0, 0.2));
   const SonarScan scan = scan_once(scenario, Pose2{kCentre, kCentre, 0.0});
   CHECK(scan[0] == Approx(1.0 - kPioneerSonars[0].y_m).margin(0.02));
   CHECK(std::isinf(scan[7]));
@@ -130,12 +119,7 @@ TEST_CASE("readings closer than the minimum range clamp to it", "[sonar]") {
 TEST_CASE("sonars see other robots and pillars but not their own robot", "[sonar]") {
   Scenario scenario = wall_ahead(20.0);
   scenario.obstacles.clear();
-  Obstacle pillar;
-  pillar.name = "pillar";
-  pillar.shape = picket::scenario::Shape::kCylinder;
-  pillar.radius_m = 0.3;
-  pillar.pose = Pose2{kCentre, kCentre - 2.0, 0.0};  // to the right
-  scenario.obstacles.push_back(pillar);
+  scenario.obstacles.push_back(picket::test::cylinder_obstacle("pillar", kCentre, kCentre - 2.0, 0.3));  // right
   World world(scenario);
   world.add_robot(1, Pose2{kCentre, kCentre, 0.0});
   world.add_robot(2, Pose2{kCentre + 1.5, kCentre, 0.0});  // ahead, facing away

@@ -6,12 +6,12 @@
 
 #include <string>
 
+#include "world_builders.hpp"
+
 namespace {
 
 TEST_CASE("the monitor's walls are the world's walls", "[world][geometry]") {
-  picket::scenario::Scenario scenario;
-  scenario.arena.size_x_m = 12.0;
-  scenario.arena.size_y_m = 7.0;
+  picket::scenario::Scenario scenario = picket::test::open_arena("walls", 12.0, 7.0);
   scenario.arena.wall_thickness_m = 0.3;
   const picket::sim::World world(scenario);
   const auto monitor_walls = picket::monitor::wall_footprints(scenario.arena);

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "world_builders.hpp"
+
 namespace {
 
 using picket::scenario::Intruder;
@@ -19,45 +21,17 @@ using picket::scenario::Scenario;
 using picket::scenario::Shape;
 using picket::sim::BodyKind;
 using picket::sim::BodyState;
-using picket::sim::OdeLibrary;
 using picket::sim::Pose2;
 using picket::sim::World;
+using picket::test::body_named;
+using picket::test::box_obstacle;
+using picket::test::cylinder_obstacle;
+using picket::test::intruder_at;
+using picket::test::open_arena;
+using picket::test::run_for;
 
 constexpr double kWheelRadius = picket::scenario::kPioneerWheelRadius_m;
 constexpr double kTrack = picket::scenario::kPioneerAxleTrack_m;
-
-// an empty 20 x 20 m arena
-Scenario open_arena(double size_m = 20.0) {
-  Scenario scenario;
-  scenario.name = "test";
-  scenario.arena.size_x_m = size_m;
-  scenario.arena.size_y_m = size_m;
-  return scenario;
-}
-
-void run_for(World& world, double seconds) {
-  const auto steps = static_cast<long>(std::lround(seconds / world.step_s()));
-  for (long i = 0; i < steps; ++i) world.step();
-}
-
-// turns any ODE warning during a test into a failure (as MuJoCo's test fixture does)
-struct NoOdeMessages {
-  std::uint64_t before = OdeLibrary::message_count();
-  ~NoOdeMessages() {
-    const auto messages = OdeLibrary::take_messages();
-    for (const auto& message : messages) UNSCOPED_INFO(message);
-    CHECK(OdeLibrary::message_count() == before);
-  }
-};
-
-// a copy: callers pass the temporary that World::bodies() returns
-BodyState body_named(const std::vector<BodyState>& bodies, const std::string& name) {
-  for (const BodyState& body : bodies) {
-    if (body.name == name) return body;
-  }
-  FAIL("no body named " << name);
-  return {};
-}
 
 // drives robot 1 with constant wheel speeds, settles, then measures mean speed and turn rate
 struct DriveMeasurement {
@@ -66,7 +40,7 @@ struct DriveMeasurement {
 };
 
 DriveMeasurement measure_drive(double left_rad_s, double right_rad_s, double start_yaw_rad = 0.0) {
-  World world(open_arena());
+  World world(open_arena("test", 20.0, 20.0));
   world.add_robot(1, Pose2{10.0, 10.0, start_yaw_rad});
   world.set_wheel_speeds(1, left_rad_s, right_rad_s);
   run_for(world, 1.0);  // settle
@@ -88,7 +62,6 @@ DriveMeasurement measure_drive(double left_rad_s, double right_rad_s, double sta
 }  // namespace
 
 TEST_CASE("equal wheel speeds drive straight at r * w", "[world][drive]") {
-  NoOdeMessages quiet;
   const double w = 0.5 * 5.24;  // the thesis cruise
   const DriveMeasurement m = measure_drive(w, w);
   const double expected = kWheelRadius * w;
@@ -97,14 +70,12 @@ TEST_CASE("equal wheel speeds drive straight at r * w", "[world][drive]") {
 }
 
 TEST_CASE("opposite wheel speeds turn in place at (wr - wl) r / track", "[world][drive]") {
-  NoOdeMessages quiet;
   const DriveMeasurement m = measure_drive(-1.5, 1.5);
   CHECK(m.yaw_rate_rad_s == Approx(3.0 * kWheelRadius / kTrack).epsilon(0.05));
   CHECK(m.speed_m_s < 0.02);
 }
 
 TEST_CASE("unequal wheel speeds drive an arc", "[world][drive]") {
-  NoOdeMessages quiet;
   const double left = 2.0;
   const double right = 3.0;
   const DriveMeasurement m = measure_drive(left, right);
@@ -116,9 +87,8 @@ TEST_CASE("unequal wheel speeds drive an arc", "[world][drive]") {
 }
 
 TEST_CASE("driving does not depend on the heading", "[world][drive]") {
-  NoOdeMessages quiet;
   const double yaw = 2.3;
-  World world(open_arena());
+  World world(open_arena("test", 20.0, 20.0));
   world.add_robot(4, Pose2{10.0, 10.0, yaw});
   world.set_wheel_speeds(4, 2.0, 2.0);
   run_for(world, 3.0);
@@ -134,8 +104,7 @@ TEST_CASE("driving does not depend on the heading", "[world][drive]") {
 }
 
 TEST_CASE("a robot at rest stays put and touches only the floor", "[world][contacts]") {
-  NoOdeMessages quiet;
-  World world(open_arena());
+  World world(open_arena("test", 20.0, 20.0));
   world.add_robot(1, Pose2{5.0, 6.0, 0.4});
   run_for(world, 2.0);
   const Pose2 pose = *world.robot_pose(1);
@@ -148,8 +117,7 @@ TEST_CASE("a robot at rest stays put and touches only the floor", "[world][conta
 }
 
 TEST_CASE("a robot driven into a wall stops at it and reports the contact", "[world][contacts]") {
-  NoOdeMessages quiet;
-  World world(open_arena());
+  World world(open_arena("test", 20.0, 20.0));
   // facing the west wall, whose face is at x = 0.2
   world.add_robot(1, Pose2{2.0, 10.0, std::numbers::pi});
   world.set_wheel_speeds(1, 4.0, 4.0);
@@ -181,12 +149,8 @@ TEST_CASE("a robot driven into a wall stops at it and reports the contact", "[wo
 }
 
 TEST_CASE("a straight intruder waits, then moves at 0.11 m/s along its heading", "[world][intruder]") {
-  NoOdeMessages quiet;
-  Scenario scenario = open_arena();
-  Intruder intruder;
-  intruder.name = "green";
-  intruder.color = {0, 200, 0};
-  intruder.start = Pose2{4.0, 8.0, 0.3};
+  Scenario scenario = open_arena("test", 20.0, 20.0);
+  Intruder intruder = intruder_at("green", Pose2{4.0, 8.0, 0.3}, picket::scenario::Color{0, 200, 0});
   intruder.motion.kind = MotionKind::kStraight;
   intruder.motion.heading_rad = 0.3;
   intruder.motion.speed_m_s = 0.11;
@@ -211,11 +175,8 @@ TEST_CASE("a straight intruder waits, then moves at 0.11 m/s along its heading",
 }
 
 TEST_CASE("a straight intruder stops at the arena's edge", "[world][intruder]") {
-  NoOdeMessages quiet;
-  Scenario scenario = open_arena(6.0);
-  Intruder intruder;
-  intruder.name = "blue";
-  intruder.start = Pose2{3.0, 3.0, 0.0};
+  Scenario scenario = open_arena("test", 6.0, 6.0);
+  Intruder intruder = intruder_at("blue", Pose2{3.0, 3.0, 0.0});
   intruder.motion.kind = MotionKind::kStraight;
   intruder.motion.speed_m_s = 0.3;
   scenario.intruders.push_back(intruder);
@@ -229,11 +190,8 @@ TEST_CASE("a straight intruder stops at the arena's edge", "[world][intruder]") 
 }
 
 TEST_CASE("an override drives an intruder until it is cleared", "[world][intruder]") {
-  NoOdeMessages quiet;
-  Scenario scenario = open_arena();
-  Intruder intruder;
-  intruder.name = "blue";
-  intruder.start = Pose2{5.0, 5.0, 0.0};  // still by default
+  Scenario scenario = open_arena("test", 20.0, 20.0);
+  Intruder intruder = intruder_at("blue", Pose2{5.0, 5.0, 0.0});  // still by default
   scenario.intruders.push_back(intruder);
   World world(scenario);
   REQUIRE(world.set_intruder_override("blue", 2.0, 2.0));
@@ -252,11 +210,8 @@ TEST_CASE("an override drives an intruder until it is cleared", "[world][intrude
 }
 
 TEST_CASE("a waypoint intruder visits its waypoints and stops at the last", "[world][intruder]") {
-  NoOdeMessages quiet;
-  Scenario scenario = open_arena();
-  Intruder intruder;
-  intruder.name = "blue";
-  intruder.start = Pose2{4.0, 4.0, 0.0};
+  Scenario scenario = open_arena("test", 20.0, 20.0);
+  Intruder intruder = intruder_at("blue", Pose2{4.0, 4.0, 0.0});
   intruder.motion.kind = MotionKind::kWaypoints;
   intruder.motion.speed_m_s = 0.3;
   intruder.motion.loop = false;
@@ -275,11 +230,8 @@ TEST_CASE("a waypoint intruder visits its waypoints and stops at the last", "[wo
 }
 
 TEST_CASE("a wandering intruder keeps moving and stays inside the walls", "[world][intruder]") {
-  NoOdeMessages quiet;
-  Scenario scenario = open_arena(8.0);
-  Intruder intruder;
-  intruder.name = "green";
-  intruder.start = Pose2{4.0, 4.0, 0.0};
+  Scenario scenario = open_arena("test", 8.0, 8.0);
+  Intruder intruder = intruder_at("green", Pose2{4.0, 4.0, 0.0});
   intruder.motion.kind = MotionKind::kWander;
   intruder.motion.speed_m_s = 0.3;
   intruder.motion.turn_period_s = 3.0;
@@ -302,15 +254,8 @@ TEST_CASE("a wandering intruder keeps moving and stays inside the walls", "[worl
 }
 
 TEST_CASE("a moving obstacle follows its waypoints and pushes a robot", "[world][obstacle]") {
-  NoOdeMessages quiet;
-  Scenario scenario = open_arena();
-  Obstacle mover;
-  mover.name = "cart";
-  mover.shape = Shape::kBox;
-  mover.pose = Pose2{5.0, 5.0, 0.0};
-  mover.size_x_m = 0.6;
-  mover.size_y_m = 0.6;
-  mover.height_m = 0.8;
+  Scenario scenario = open_arena("test", 20.0, 20.0);
+  Obstacle mover = box_obstacle("cart", 5.0, 5.0, 0.6, 0.6, 0.8);
   mover.waypoints = {{9.0, 5.0}};
   mover.loop = false;
   mover.speed_m_s = 0.5;
@@ -333,13 +278,8 @@ TEST_CASE("a moving obstacle follows its waypoints and pushes a robot", "[world]
 }
 
 TEST_CASE("a looping moving obstacle goes round its waypoints", "[world][obstacle]") {
-  NoOdeMessages quiet;
-  Scenario scenario = open_arena();
-  Obstacle mover;
-  mover.name = "pillar";
-  mover.shape = Shape::kCylinder;
-  mover.radius_m = 0.3;
-  mover.pose = Pose2{4.0, 4.0, 0.0};
+  Scenario scenario = open_arena("test", 20.0, 20.0);
+  Obstacle mover = cylinder_obstacle("pillar", 4.0, 4.0, 0.3);
   mover.waypoints = {{6.0, 4.0}, {6.0, 6.0}};
   mover.speed_m_s = 1.0;
   scenario.obstacles.push_back(mover);
@@ -353,14 +293,8 @@ TEST_CASE("a looping moving obstacle goes round its waypoints", "[world][obstacl
 }
 
 TEST_CASE("free poses avoid walls, obstacles and bodies", "[world][spawn]") {
-  NoOdeMessages quiet;
-  Scenario scenario = open_arena();
-  Obstacle box;
-  box.name = "crate";
-  box.pose = Pose2{10.0, 10.0, std::numbers::pi / 4.0};
-  box.size_x_m = 2.0;
-  box.size_y_m = 1.0;
-  scenario.obstacles.push_back(box);
+  Scenario scenario = open_arena("test", 20.0, 20.0);
+  scenario.obstacles.push_back(box_obstacle("crate", 10.0, 10.0, 2.0, 1.0, 1.0, std::numbers::pi / 4.0));
   scenario.spawn_points = {{10.0, 10.0, 0.0}, {3.0, 3.0, 0.0}, {5.0, 5.0, 0.0}};
   World world(scenario);
   const double r = picket::scenario::kPioneerFootprintRadius_m;
@@ -381,16 +315,16 @@ TEST_CASE("free poses avoid walls, obstacles and bodies", "[world][spawn]") {
 }
 
 TEST_CASE("bad inputs are rejected with the offending field", "[world][errors]") {
-  Scenario scenario = open_arena();
+  Scenario scenario = open_arena("test", 20.0, 20.0);
   scenario.physics.step_s = 0.0;
   CHECK_THROWS_WITH(World(scenario), Catch::Contains("step_s"));
-  scenario = open_arena();
+  scenario = open_arena("test", 20.0, 20.0);
   Obstacle flat;
   flat.name = "flat";
   flat.height_m = -1.0;
   scenario.obstacles.push_back(flat);
   CHECK_THROWS_WITH(World(scenario), Catch::Contains("flat") && Catch::Contains("height_m"));
-  World world(open_arena());
+  World world(open_arena("test", 20.0, 20.0));
   world.add_robot(3, Pose2{2.0, 2.0, 0.0});
   CHECK_THROWS_WITH(world.add_robot(3, Pose2{4.0, 4.0, 0.0}), Catch::Contains("exists"));
   CHECK_THROWS_WITH(world.add_robot(4, Pose2{-1.0, 4.0, 0.0}), Catch::Contains("outside"));
@@ -406,29 +340,18 @@ namespace {
 
 // a busy world: robots, a wandering and a straight intruder, a moving obstacle, a crate
 Scenario busy_scenario() {
-  Scenario scenario = open_arena(12.0);
-  Obstacle crate;
-  crate.name = "crate";
-  crate.pose = Pose2{6.0, 6.0, 0.3};
-  scenario.obstacles.push_back(crate);
-  Obstacle cart;
-  cart.name = "cart";
-  cart.pose = Pose2{3.0, 9.0, 0.0};
-  cart.size_x_m = 0.5;
-  cart.size_y_m = 0.5;
+  Scenario scenario = open_arena("test", 12.0, 12.0);
+  scenario.obstacles.push_back(box_obstacle("crate", 6.0, 6.0, 1.0, 1.0, 1.0, 0.3));
+  Obstacle cart = box_obstacle("cart", 3.0, 9.0, 0.5, 0.5);
   cart.waypoints = {{9.0, 9.0}, {9.0, 3.0}};
   cart.speed_m_s = 0.4;
   scenario.obstacles.push_back(cart);
-  Intruder wanderer;
-  wanderer.name = "green";
-  wanderer.start = Pose2{8.0, 4.0, 1.0};
+  Intruder wanderer = intruder_at("green", Pose2{8.0, 4.0, 1.0});
   wanderer.motion.kind = MotionKind::kWander;
   wanderer.motion.speed_m_s = 0.3;
   wanderer.motion.turn_period_s = 2.0;
   scenario.intruders.push_back(wanderer);
-  Intruder walker;
-  walker.name = "blue";
-  walker.start = Pose2{2.0, 2.0, 0.0};
+  Intruder walker = intruder_at("blue", Pose2{2.0, 2.0, 0.0});
   walker.motion.kind = MotionKind::kStraight;
   walker.motion.heading_rad = 0.78;
   scenario.intruders.push_back(walker);
@@ -460,7 +383,6 @@ std::vector<double> run_busy(double left_bias) {
 }  // namespace
 
 TEST_CASE("two worlds driven alike stay bit-identical", "[world][determinism]") {
-  NoOdeMessages quiet;
   const std::vector<double> first = run_busy(0.0);
   const std::vector<double> second = run_busy(0.0);
   REQUIRE(first.size() == second.size());
@@ -470,8 +392,7 @@ TEST_CASE("two worlds driven alike stay bit-identical", "[world][determinism]") 
 }
 
 TEST_CASE("a moved world keeps working", "[world]") {
-  NoOdeMessages quiet;
-  World original(open_arena());
+  World original(open_arena("test", 20.0, 20.0));
   original.add_robot(1, Pose2{5.0, 5.0, 0.0});
   World moved(std::move(original));
   moved.set_wheel_speeds(1, 2.0, 2.0);
@@ -494,8 +415,7 @@ void build_jam(World& world, int count) {
 }  // namespace
 
 TEST_CASE("a jam of touching robots switches to the iterative solver and stays sane", "[world][solver]") {
-  NoOdeMessages quiet;
-  World world(open_arena());
+  World world(open_arena("test", 20.0, 20.0));
   const int count = 6;
   build_jam(world, count);
   run_for(world, 6.0);
@@ -510,8 +430,8 @@ TEST_CASE("a jam of touching robots switches to the iterative solver and stays s
 }
 
 TEST_CASE("the iterative solver is deterministic too", "[world][solver][determinism]") {
-  World first(open_arena());
-  World second(open_arena());
+  World first(open_arena("test", 20.0, 20.0));
+  World second(open_arena("test", 20.0, 20.0));
   build_jam(first, 5);
   build_jam(second, 5);
   run_for(first, 4.0);
@@ -525,8 +445,7 @@ TEST_CASE("the iterative solver is deterministic too", "[world][solver][determin
 }
 
 TEST_CASE("a hard reversal at full speed does not tip the base", "[world][drive]") {
-  NoOdeMessages quiet;
-  World world(open_arena());
+  World world(open_arena("test", 20.0, 20.0));
   world.add_robot(1, Pose2{10.0, 10.0, 0.0});
   const double max = world.scenario().physics.max_wheel_speed_rad_s;
   world.set_wheel_speeds(1, max, max);
