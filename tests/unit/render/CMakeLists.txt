@@ -1,2 +1,2 @@
 # unit tests of picket_render against an independent 3D ray cast written in the test
-picket_add_test(NAME test_render SOURCES test_renderer.cpp LIBS picket_render)
+picket_add_test(NAME test_render SOURCES renderer_test.cpp LIBS picket_render)

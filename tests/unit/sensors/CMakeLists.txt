@@ -1,3 +1,3 @@
 picket_add_test(NAME test_sensors
-  SOURCES test_sonar.cpp test_camera.cpp test_sensor_pool.cpp
+  SOURCES sonar_test.cpp camera_test.cpp sensor_pool_test.cpp
   LIBS picket_sensors picket_test_world)
