@@ -251,7 +251,7 @@ def cmd_status(args):
           (f"  sim restarted {sims - 1}x (world restarted each time)" if sims > 1 else ""))
     if status:
         print(f"sim time {status.get('sim_time_s', 0):.1f} s  rtf {status.get('rtf', 0):.2f}  "
-              f"coverage {status.get('coverage', 0):.2f}  (monitor status {age:.1f} s old)")
+              f"{coverage_text(status)}  (monitor status {age:.1f} s old)")
     t = sim_time_now(run)
     if t is not None:
         print(f"truth record: sim time {t:.1f} s")
@@ -396,6 +396,18 @@ def cmd_logs(args):
     return 0
 
 
+def coverage_text(status):
+    """the monitor's coverage so far: what robots detected and followed (means over intruders), and all at once"""
+    cov = status.get("coverage")
+    if not isinstance(cov, dict):
+        return "coverage -"
+
+    def f(key):
+        v = cov.get(key)
+        return f"{v:.2f}" if isinstance(v, (int, float)) else "-"
+    return f"detected {f('detected')}  followed {f('followed')}  all followed {f('all_followed')}"
+
+
 def wait_for_monitor(run, mon, force, out=sys.stdout):
     """waits for the monitor to write its report and exit, with a progress line every 2 s; with force,
     kills it after 10 s. True when its report is complete (status.json says finished)."""
@@ -405,8 +417,9 @@ def wait_for_monitor(run, mon, force, out=sys.stdout):
     send(mon, signal.SIGCONT)
     while state_of(mon) in LIVE:
         waited = time.time() - start
-        # it ends by itself once the sim said it stops; a monitor that missed that is asked to finish
-        if not termed and waited > 3.0:
+        # it ends by itself when the sim reached its duration; a sim stopped by a signal may be restarting, so
+        # the monitor keeps listening for a new one until it is asked to finish (the sims are stopped by now)
+        if not termed and waited > 0.3:
             send(mon, signal.SIGTERM)
             termed = True
         if force and waited > 10.0:
@@ -495,7 +508,7 @@ def cmd_demo(args):
                 st = read_status(run)
                 if st:
                     print(f"  sim {st.get('sim_time_s', 0):6.1f} / {args.duration:.0f} s   rtf "
-                          f"{st.get('rtf', 0):5.2f}   coverage {st.get('coverage', 0):.2f}   "
+                          f"{st.get('rtf', 0):5.2f}   {coverage_text(st)}   "
                           f"robots online {sum(1 for r in st.get('robots', {}).values() if r.get('online'))}",
                           flush=True)
         mon = newest(procs, "monitor")
@@ -512,9 +525,10 @@ def cmd_demo(args):
     with open(metrics_path) as f:
         m = json.load(f)
     cov = m.get("coverage", {})
-    cov_mean = cov.get("mean", float("nan")) if isinstance(cov, dict) else float("nan")
+    means = dict(cov.get("means", {})) if isinstance(cov, dict) else {}
+    means["all_followed"] = cov.get("all_followed") if isinstance(cov, dict) else None
     print(f"\npicket demo: {time.time() - start:.0f} s wall")
-    print(f"  collisions {m.get('collisions', {}).get('total', '?')}   coverage {cov_mean:.2f}   rtf "
+    print(f"  collisions {m.get('collisions', {}).get('total', '?')}   {coverage_text({'coverage': means})}   rtf "
           f"{m.get('rtf', float('nan')):.2f}   latency p50 {m.get('latency_ms', {}).get('p50', float('nan')):.2f} "
           f"ms p99 {m.get('latency_ms', {}).get('p99', float('nan')):.2f} ms")
     print(f"  report: {os.path.join(run, 'report.md')}")

@@ -91,7 +91,10 @@ def start_monitor(run, procs):
     # fault is not the end of the run
     argv = [binary("picket-monitor"), "--scenario", meta["scenario"], "--out", run, "--idle-timeout", "3600"]
     if not meta.get("no_video"):
-        argv.append("--video")
+        # the video's mask tiles are the robots' own perception: the fleet's policy and robot config
+        argv += ["--video", "--policy", meta["policy"]]
+        if meta.get("config"):
+            argv += ["--robot-config", meta["config"]]
     return start_process(run, procs, "monitor", argv, "monitor", None, ns, cfg)
 
 

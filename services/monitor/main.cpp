@@ -34,6 +34,10 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_flag("--no-plots", no_plots, "do not run the plot script");
+  app.add_option("--policy", options.policy, "the fleet's policy: the video's mask tiles are its perception")
+      ->capture_default_str();
+  app.add_option("--robot-config", options.robot_config, "the fleet's robot config file (default: none)")
+      ->check(CLI::ExistingFile);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

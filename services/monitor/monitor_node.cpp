@@ -4,11 +4,13 @@
 
 #include <cmath>
 #include <cstring>
+#include <algorithm>
 #include <exception>
 
 #include <opencv2/core.hpp>
 
 #include "picket/monitor/plot_runner.hpp"
+#include "picket/robot/policy_config.hpp"
 #include "picket/monitor/report.hpp"
 #include "picket/monitor/status_json.hpp"
 #include "wire_convert.hpp"
@@ -27,6 +29,8 @@ constexpr auto kProgressPeriod = std::chrono::seconds(5);
 // partial metrics.json and report.md: every this much sim time, at most once per kPartialWall
 constexpr double kPartialSim_s = 5.0;
 constexpr auto kPartialWall = std::chrono::seconds(2);
+// a new simulator's truth is believed only after the old one left and was silent this long (wall)
+constexpr double kSimSilence_s = 2.0;
 // the plot script's time bound
 constexpr auto kPlotTimeout = std::chrono::seconds(180);
 // samples taken per call
@@ -58,7 +62,8 @@ MonitorNode::MonitorNode(const MonitorOptions& options, wire::ShutdownSignal& sh
       participant_(),
       truth_reader_(participant_, std::string(wire::kSimTruthTopic), wire::Profile::kTruth),
       event_reader_(participant_, std::string(wire::kSimEventsTopic), wire::Profile::kEvent),
-      intake_(std::make_unique<ClaimIntake>(participant_)) {
+      intake_(std::make_unique<ClaimIntake>(participant_)),
+      truth_source_(kSimSilence_s, scenario_.sonar.period_s) {
   shutdown_.attach(participant_.handle(), truth_reader_.waitset());
   std::filesystem::create_directories(options_.out_dir);
   if (options_.video) {
@@ -68,6 +73,11 @@ MonitorNode::MonitorNode(const MonitorOptions& options, wire::ShutdownSignal& sh
       top_down_ = std::make_unique<TopDownRenderer>(scenario_, cv::Rect(0, 0, kVideoWidth, kVideoHeight - kStripHeight));
       spdlog::info("video: {} ({}, {:.3f} fps, {}x{})", (options_.out_dir / video_->file_name()).string(), video_->codec(),
                    fps, kVideoWidth, kVideoHeight);
+      const robot::PolicyConfig robot_config = options_.robot_config.empty()
+                                                   ? robot::PolicyConfig{}
+                                                   : robot::load_policy_config(options_.robot_config.string());
+      masks_ = std::make_unique<RobotMasks>(options_.policy, robot_config, scenario_.intruders);
+      mask_note_ = masks_->note();
     } catch (const std::exception& e) {
       video_note_ = std::string("no video: ") + e.what();
       spdlog::warn("{}", video_note_);
@@ -145,6 +155,56 @@ void MonitorNode::write_partial() {
   }
 }
 
+std::optional<TruthSource::Admission> MonitorNode::admit_truth(const picket_msg_WorldTruth& msg,
+                                                              const dds_sample_info_t& info) {
+  const auto who = truth_reader_.publication_identity(info.publication_handle);
+  if (!who) {
+    // its writer is no longer matched: only the believed sim's last frames may still be read
+    if (believed_handle_ != 0 && info.publication_handle == believed_handle_) {
+      return TruthSource::Admission{TruthSource::Verdict::kAccept, truth_source_.map_frame(msg.frame),
+                                    truth_source_.map_time(static_cast<double>(msg.sim_time_ns) * 1e-9)};
+    }
+    return std::nullopt;
+  }
+  bool believed_matched = false;
+  if (believed_handle_ != 0 && info.publication_handle != believed_handle_) {
+    const auto matched = truth_reader_.matched_publications();
+    believed_matched = std::find(matched.begin(), matched.end(), believed_handle_) != matched.end();
+  }
+  const double now_s = seconds_since(started_);
+  const TruthSource::Admission a =
+      truth_source_.admit(who->writer, msg.frame, static_cast<double>(msg.sim_time_ns) * 1e-9, now_s, believed_matched);
+  metrics_.set_truth_refused(truth_source_.refused_total() + events_refused_);
+  if (a.verdict == TruthSource::Verdict::kRefuse) {
+    const std::uint64_t n = truth_source_.refused_total();
+    if (n == 1 || n % 1000 == 0) {
+      spdlog::warn("truth: {} samples refused from a writer other than the simulator's (writer {}); not counted", n,
+                   wire::guid_text(who->writer));
+    }
+    return std::nullopt;
+  }
+  if (a.verdict == TruthSource::Verdict::kNewSegment) {
+    believed_handle_ = info.publication_handle;
+    believed_participant_ = who->participant;
+    const TruthSegment& seg = truth_source_.segments().back();
+    metrics_.begin_segment(seg);
+    if (seg.index > 0) {
+      spdlog::warn("the simulator restarted (new truth writer {}): segment {} begins at sim time {:.2f} s of the run "
+                   "(its own {:.2f} s), frame {}",
+                   wire::guid_text(who->writer), seg.index, seg.start_t_s, seg.start_t_s - seg.time_offset_s,
+                   seg.first_frame);
+      stopping_at_.reset();  // the old sim's "stopping" was a restart
+    }
+  }
+  return a;
+}
+
+bool MonitorNode::from_believed_sim(const dds_sample_info_t& info) const {
+  if (!believed_participant_) return true;  // before the first truth: nothing to compare with yet
+  const auto who = event_reader_.publication_identity(info.publication_handle);
+  return who && who->participant == *believed_participant_;
+}
+
 void MonitorNode::drain_truth() {
   for (;;) {
     auto samples = truth_reader_.take(kTakeBatch);
@@ -152,7 +212,16 @@ void MonitorNode::drain_truth() {
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (!samples.info(i).valid_data) continue;
       const picket_msg_WorldTruth& msg = samples[i];
-      const TruthFrame frame = to_truth_frame(msg);
+      const auto admitted = admit_truth(msg, samples.info(i));
+      if (!admitted) continue;
+      TruthFrame frame = to_truth_frame(msg);
+      // onto the run's timeline: a restarted sim counts from zero again
+      const std::uint64_t frame_offset = admitted->frame - frame.frame;
+      frame.frame = admitted->frame;
+      frame.t_s = admitted->t_s;
+      for (RobotSample& r : frame.robots) {
+        if (r.frames_answered > 0) r.last_answered_frame += frame_offset;
+      }
       if (metrics_.frames() == 0) {
         spdlog::info("first truth: frame {}, sim time {:.2f} s, {} bodies", frame.frame, frame.t_s, frame.bodies.size());
         if (msg.scenario != nullptr && scenario_.name != msg.scenario) {
@@ -176,8 +245,10 @@ void MonitorNode::drain_claims() {
   for (const auto& [id, reason] : batch.refused) metrics_.add_refused_claim(id, reason);
   if (!batch.credited.empty()) {
     const auto now = Clock::now();
-    for (const auto& claim : batch.credited) {
+    for (auto& claim : batch.credited) {
       claim_at_[claim.robot_id] = now;
+      claim.frame = truth_source_.map_frame(claim.frame);  // the current sim's frames, on the run's timeline
+      claim.t_s = truth_source_.map_time(claim.t_s);
       metrics_.add_claim(claim);
     }
   }
@@ -189,11 +260,25 @@ void MonitorNode::drain_events() {
     if (samples.empty()) return;
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (!samples.info(i).valid_data) continue;
-      const EventSample event = to_event(samples[i]);
+      if (!from_believed_sim(samples.info(i))) {
+        if (++events_refused_ == 1 || events_refused_ % 1000 == 0) {
+          spdlog::warn("events: {} refused from a participant other than the simulator's; not counted", events_refused_);
+        }
+        metrics_.set_truth_refused(truth_source_.refused_total() + events_refused_);
+        continue;
+      }
+      EventSample event = to_event(samples[i]);
+      event.t_s = truth_source_.map_time(event.t_s);
+      event.frame = truth_source_.map_frame(event.frame);
       metrics_.add_event(event);
-      if (event.kind == "sim_stopping" && !stopping_at_) {
+      // stopped by a signal, the sim may be restarting (picket sim restart): the monitor keeps listening
+      // until a new one speaks, its own signal, or the idle timeout; at the end of its duration the run is over
+      if (event.kind == "sim_stopping" && !stopping_at_ && event.detail != "stopped by signal") {
         spdlog::info("the sim is stopping (sim time {:.2f} s): {}", event.t_s, event.detail);
         stopping_at_ = Clock::now();
+      } else if (event.kind == "sim_stopping") {
+        spdlog::info("the sim was stopped by a signal (sim time {:.2f} s): waiting for a restarted sim, a signal "
+                     "or {:g} s without truth", event.t_s, options_.idle_timeout_s);
       } else {
         spdlog::debug("event {} at {:.2f} s: robot {} {} {}", event.kind, event.t_s, event.robot_id, event.subject,
                       event.detail);
@@ -261,7 +346,13 @@ void MonitorNode::render_video_frame() {
       else shown.emplace(r.robot_id, CameraImage{});
     }
     cv::Mat strip = canvas(cv::Rect(0, kVideoHeight - kStripHeight, kVideoWidth, kStripHeight));
-    draw_mosaic(strip, shown, scenario_.intruders);
+    std::map<std::uint32_t, cv::Mat> masks;
+    if (masks_) {
+      for (const auto& [id, image] : shown) {
+        if (image.width_px > 0) masks.emplace(id, masks_->mask(image));
+      }
+    }
+    draw_mosaic(strip, shown, masks);
     video_->push(std::move(canvas));
   } catch (const std::exception& e) {
     spdlog::warn("video: frame {} not drawn: {}", truth->frame, e.what());
@@ -292,8 +383,9 @@ void MonitorNode::log_progress() {
     spdlog::info("waiting for sim/truth ({:.0f} s)", seconds_since(started_));
     return;
   }
-  spdlog::info("sim {:.1f} s  rtf {:.2f}  coverage {:.2f}  frames {}  robots online {}  claims from {}",
-               metrics_.sim_time_s(), metrics_.rtf(), metrics_.coverage_so_far(), metrics_.frames(), online,
+  spdlog::info("sim {:.1f} s  rtf {:.2f}  in view {:.2f}  followed {:.2f}  frames {}  robots online {}  claims from {}",
+               metrics_.sim_time_s(), metrics_.rtf(), metrics_.coverage_so_far(),
+               metrics_.coverage().summary().mean_followed(), metrics_.frames(), online,
                metrics_.latest_claims().size());
 }
 

@@ -14,8 +14,10 @@
 #include "claim_intake.hpp"
 #include "picket/monitor/mosaic.hpp"
 #include "picket/monitor/report.hpp"
+#include "picket/monitor/robot_masks.hpp"
 #include "picket/monitor/run_metrics.hpp"
 #include "picket/monitor/top_down.hpp"
+#include "picket/monitor/truth_source.hpp"
 #include "picket/monitor/video_recorder.hpp"
 #include "picket/scenario/scenario.hpp"
 #include "picket/wire/participant.hpp"
@@ -32,6 +34,8 @@ struct MonitorOptions {
   std::filesystem::path plot_script;    // --plot-script: scripts/plot_run.py
   bool plots{true};                     // --no-plots turns this off
   double idle_timeout_s{10.0};          // stop when no truth arrived for this long after some did
+  std::string policy{"picket"};         // --policy: the fleet's, whose perception the mask tiles show
+  std::filesystem::path robot_config;   // --robot-config: the fleet's robot config (empty: defaults)
 };
 
 class MonitorNode {
@@ -51,6 +55,9 @@ class MonitorNode {
  private:
   struct RobotSensors;
 
+  // whether a truth or event sample comes from the simulator the monitor believes (see TruthSource)
+  std::optional<TruthSource::Admission> admit_truth(const picket_msg_WorldTruth& msg, const dds_sample_info_t& info);
+  bool from_believed_sim(const dds_sample_info_t& info) const;
   void drain_truth();
   void drain_claims();
   void drain_events();
@@ -73,6 +80,10 @@ class MonitorNode {
   wire::Reader<picket_msg_SimEvent> event_reader_;
   std::unique_ptr<ClaimIntake> intake_;
   std::map<std::uint32_t, std::unique_ptr<RobotSensors>> sensors_;
+  TruthSource truth_source_;
+  dds_instance_handle_t believed_handle_{0};        // the believed sim's truth writer (0: none yet)
+  std::optional<wire::Guid> believed_participant_;  // and its participant (its events are believed)
+  std::uint64_t events_refused_{0};
 
   std::optional<std::chrono::steady_clock::time_point> last_truth_at_;
   std::optional<std::chrono::steady_clock::time_point> stopping_at_;
@@ -86,7 +97,8 @@ class MonitorNode {
   std::map<std::uint32_t, std::array<float, 8>> sonar_;
   std::map<std::uint32_t, CameraImage> images_;
   std::string video_note_;
-  std::string mask_note_{"the monitor's own colour classifier on the robot's camera image"};  // what the mask tiles show
+  std::unique_ptr<RobotMasks> masks_;  // the robots' own perception, for the mask tiles
+  std::string mask_note_;              // what the mask tiles show
   int video_errors_{0};
 };
 

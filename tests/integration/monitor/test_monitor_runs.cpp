@@ -202,3 +202,43 @@ TEST_CASE("a robot driven into a wall for 20 s shows in stuck", "[monitor][integ
   CHECK(m["collisions"]["contact_s"]["robot_wall"].get<double>() >= 15.0);
   CHECK(m["collisions"]["robot_wall"].get<int>() >= 1);
 }
+
+TEST_CASE("a restarted sim is a new segment of the same run, nothing dropped or merged silently",
+          "[monitor][integration]") {
+  // realtime, one responder robot: the first sim runs ~4 s, is stopped by a signal, a second one starts
+  isolate_dds();
+  const std::string scenario = open_field();
+  auto sim1 = std::make_unique<SimProcess>(scenario, std::vector<std::string>{"--wait-truth-readers", "1"});
+  const std::string out = sim1->dir() + "/run";
+  ChildProcess monitor({bin_path("picket-monitor"), "--scenario", sim1->dir() + "/scenario.yaml", "--out", out,
+                        "--no-plots", "--idle-timeout", "20"},
+                       sim1->dir() + "/monitor.log");
+  auto frames_so_far = [&out] {
+    const json st = read_json(out + "/status.json");
+    return st.is_object() ? st.value("frames", 0) : 0;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (std::chrono::steady_clock::now() < deadline && frames_so_far() < 40) std::this_thread::sleep_for(100ms);
+  INFO("monitor:\n" << read_file(sim1->dir() + "/monitor.log") << "\nsim 1:\n" << sim1->log());
+  REQUIRE(frames_so_far() >= 40);
+  sim1->process().signal(SIGTERM);
+  REQUIRE(sim1->process().wait(20s).has_value());
+  std::this_thread::sleep_for(2500ms);  // the old sim's participant is gone and silent: a restart, not a stranger
+  REQUIRE(monitor.running());           // a sim stopped by a signal does not end the run
+  SimProcess sim2(scenario, {"--wait-truth-readers", "1", "--duration", "3"});
+  const auto st = monitor.wait(120s);
+  INFO("sim 2:\n" << sim2.log());
+  REQUIRE(st.has_value());
+  CHECK(*st == 0);
+  const json m = read_json(out + "/metrics.json");
+  REQUIRE(m.is_object());
+  REQUIRE(m["segments"].size() == 2);
+  const double second_start = m["segments"][1]["start_s"].get<double>();
+  CHECK(second_start >= 40 * 0.064 - 1e-6);  // after everything of the first sim
+  CHECK(m["segments"][1]["first_frame"].get<int>() >= 40);
+  // the second sim's 3 s of frames are counted (none dropped as "older" than the first sim's)
+  CHECK(m["frames"].get<int>() >= 40 + static_cast<int>(2.5 / 0.064));
+  CHECK(m["sim_time_s"]["last_s"].get<double>() == Approx(second_start + 3.0).margin(0.2));
+  CHECK(m["truth_refused"] == 0);
+  CHECK(read_file(out + "/report.md").find("simulator restarted") != std::string::npos);
+}

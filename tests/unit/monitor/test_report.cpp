@@ -153,7 +153,9 @@ TEST_CASE("files are written through a rename, status.json carries the live fiel
   const auto status = status_json(m, {{1, 0.25}}, 1.7e9, false);
   CHECK(status["written_unix"].get<double>() == Approx(1.7e9));
   CHECK(status["sim_time_s"].get<double>() == Approx(39 * 0.064));
-  CHECK(status["coverage"].get<double>() == Approx(1.0));
+  CHECK(status["coverage"]["in_view"].get<double>() == Approx(m.coverage().summary().mean_in_view()));
+  CHECK(status["coverage"]["followed"].get<double>() == Approx(m.coverage().summary().mean_followed()));
+  CHECK(status["coverage"]["frames"] == m.coverage().summary().frames);
   CHECK(status["robots"]["1"]["online"] == true);
   CHECK(status["robots"]["1"]["target"] == "blue");
   CHECK(status["robots"]["1"]["mode"] == "pursue");
@@ -165,8 +167,11 @@ TEST_CASE("files are written through a rename, status.json carries the live fiel
 
 // hidden from discovery: ctest runs it as monitor_plot_script, where exit code 77 is a skip
 TEST_CASE("scripts/plot_run.py draws the plots from a run folder", "[monitor][report][.][plots]") {
-  if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1 || /usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
-    std::fprintf(stderr, "skipped: python3 with matplotlib is not available\n");
+  // the interpreters the runner tries (PATH's python3, then Debian's); the skip names why each failed
+  if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") != 0 &&
+      std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+    std::fprintf(stderr, "skipped: no python3 with matplotlib; what each said:\n");
+    (void)std::system("python3 -c 'import matplotlib' 1>&2; /usr/bin/python3 -c 'import matplotlib' 1>&2");
     std::exit(77);  // a ctest skip (SKIP_RETURN_CODE 77), never a silent pass
   }
   const auto dir = temp_dir("plots");

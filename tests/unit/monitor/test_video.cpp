@@ -8,6 +8,7 @@
 
 #include "monitor_test_support.hpp"
 #include "picket/monitor/mosaic.hpp"
+#include "picket/monitor/robot_masks.hpp"
 #include "picket/monitor/top_down.hpp"
 #include "picket/monitor/video_recorder.hpp"
 
@@ -66,24 +67,53 @@ TEST_CASE("robots, intruders and obstacles are drawn where the truth puts them",
   CHECK(at(empty, r.to_pixel(15.5, 5.5)) == cv::Vec3b(10, 10, 200));
 }
 
-TEST_CASE("the mask picks intruder paint under shading and leaves grey out", "[monitor][video]") {
+namespace {
+// a 160 x 120 grey image with three 40 x 40 squares: lit blue, shaded blue, green
+CameraImage squares() {
+  CameraImage img = solid(160, 120, 128, 128, 128);
+  auto paint = [&img](int x0, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    for (int y = 40; y < 80; ++y) {
+      for (int x = x0; x < x0 + 40; ++x) {
+        auto* p = img.rgb.data() + (static_cast<std::size_t>(y) * 160 + static_cast<std::size_t>(x)) * 3;
+        p[0] = r;
+        p[1] = g;
+        p[2] = b;
+      }
+    }
+  };
+  paint(0, 20, 40, 230);   // lit blue
+  paint(60, 10, 20, 115);  // shaded blue: under the thesis's B > 130
+  paint(120, 20, 210, 40); // green
+  return img;
+}
+}  // namespace
+
+TEST_CASE("the mask tiles are the robots' own perception, per policy", "[monitor][video]") {
   const auto sc = arena_scenario();
-  CameraImage img = solid(4, 1, 128, 128, 128);
-  const std::uint8_t blue_lit[] = {20, 40, 230};
-  const std::uint8_t blue_dim[] = {10, 20, 115};
-  const std::uint8_t green[] = {20, 210, 40};
-  std::copy(blue_lit, blue_lit + 3, img.rgb.begin());
-  std::copy(blue_dim, blue_dim + 3, img.rgb.begin() + 3);
-  std::copy(green, green + 3, img.rgb.begin() + 6);
-  const cv::Mat mask = intruder_mask(img, sc.intruders);
-  CHECK(mask.at<cv::Vec3b>(0, 0) == cv::Vec3b(230, 40, 20));
-  CHECK(mask.at<cv::Vec3b>(0, 1) == cv::Vec3b(230, 40, 20));
-  CHECK(mask.at<cv::Vec3b>(0, 2) == cv::Vec3b(40, 210, 20));
-  CHECK(mask.at<cv::Vec3b>(0, 3) == cv::Vec3b(0, 0, 0));
-  // a frame whose size does not add up gives an empty mask, no crash
+  const CameraImage img = squares();
+  const cv::Vec3b blue_paint(230, 40, 20), green_paint(40, 210, 20), black(0, 0, 0);
+  // the thesis policy: its RGB thresholds take the lit blue and the green, not the shaded blue
+  RobotMasks thesis("thesis", picket::robot::PolicyConfig{}, sc.intruders);
+  const cv::Mat t = thesis.mask(img);
+  REQUIRE(t.size() == cv::Size(160, 120));
+  CHECK(t.at<cv::Vec3b>(60, 20) == blue_paint);
+  CHECK(t.at<cv::Vec3b>(60, 80) == black);
+  CHECK(t.at<cv::Vec3b>(60, 140) == green_paint);
+  CHECK(t.at<cv::Vec3b>(10, 10) == black);  // grey wall
+  CHECK(thesis.note().find("policy 'thesis'") != std::string::npos);
+  // the picket policy's HSV classes take the shaded blue too
+  RobotMasks picket("picket", picket::robot::PolicyConfig{}, sc.intruders);
+  const cv::Mat p = picket.mask(img);
+  CHECK(p.at<cv::Vec3b>(60, 20) == blue_paint);
+  CHECK(p.at<cv::Vec3b>(60, 80) == blue_paint);
+  CHECK(p.at<cv::Vec3b>(60, 140) == green_paint);
+  CHECK(p.at<cv::Vec3b>(10, 10) == black);
+  // a frame whose buffer does not add up gives a black mask, no crash
   CameraImage bad = img;
   bad.rgb.resize(5);
-  CHECK(cv::countNonZero(intruder_mask(bad, sc.intruders).reshape(1)) == 0);
+  CHECK(cv::countNonZero(picket.mask(bad).reshape(1)) == 0);
+  // an unknown policy is refused
+  CHECK_THROWS_AS(RobotMasks("nope", picket::robot::PolicyConfig{}, sc.intruders), std::invalid_argument);
 }
 
 TEST_CASE("the mosaic fits any number of robots into the strip", "[monitor][video]") {
@@ -92,10 +122,13 @@ TEST_CASE("the mosaic fits any number of robots into the strip", "[monitor][vide
   cv::Mat strip = canvas(cv::Rect(0, 430, 960, 110));
   for (const int robots : {0, 1, 4, 12}) {
     std::map<std::uint32_t, CameraImage> images;
+    std::map<std::uint32_t, cv::Mat> masks;
+    RobotMasks perception("picket", picket::robot::PolicyConfig{}, sc.intruders);
     for (int i = 1; i <= robots; ++i) {
       images[static_cast<std::uint32_t>(i)] = i % 2 ? solid(160, 120, 20, 40, 230) : CameraImage{};
+      if (i % 3 != 0) masks[static_cast<std::uint32_t>(i)] = perception.mask(images[static_cast<std::uint32_t>(i)]);
     }
-    CHECK_NOTHROW(draw_mosaic(strip, images, sc.intruders));
+    CHECK_NOTHROW(draw_mosaic(strip, images, masks));
   }
 }
 

@@ -489,6 +489,11 @@ void RunMetrics::evaluate_claim(const ClaimSample& c, const TruthFrame& t) {
   sel.last_choice = std::move(snap);
 }
 
+void RunMetrics::begin_segment(const TruthSegment& segment) {
+  segments_.push_back(segment);
+  ongoing_.clear();  // the old world's contacts ended with it; the same pair touching again is a new one
+}
+
 void RunMetrics::add_event(const EventSample& e) {
   for (const auto& m : metrics_) m->add_event(e);
   ++event_counts_[e.kind];
@@ -505,6 +510,8 @@ RunSummary RunMetrics::summary() const {
   out.rtf = rtf_;
   out.collisions = collisions_;
   out.event_counts = event_counts_;
+  out.segments = segments_;
+  out.truth_refused = truth_refused_;
 
   double seen_sum = 0.0;
   double followed_sum = 0.0;

@@ -71,6 +71,14 @@ json metrics_json(const RunSummary& s, const RunMetrics& m, bool partial) {
   out["scenario"] = s.scenario;
   out["frames"] = s.frames;
   out["frames_missed"] = s.frames_missed;
+  // one segment per simulator the monitor believed: a restart begins a new one, on one timeline
+  json segments = json::array();
+  for (const TruthSegment& g : s.segments) {
+    segments.push_back({{"index", g.index}, {"first_frame", g.first_frame}, {"start_s", g.start_t_s},
+                        {"frame_offset", g.frame_offset}, {"time_offset_s", g.time_offset_s}});
+  }
+  out["segments"] = segments;
+  out["truth_refused"] = s.truth_refused;
   json sim = json::object();
   put(sim, "first_s", s.first_t_s);
   put(sim, "last_s", s.last_t_s);

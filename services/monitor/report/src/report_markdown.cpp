@@ -70,6 +70,17 @@ void section_summary(std::ostringstream& o, const RunSummary& s, const RunMetric
     o << "| truth frames | " << s.frames << " (" << s.frames_missed << " missed), sim time " << num(s.first_t_s, 1)
       << "-" << num(s.last_t_s, 1) << " s |\n";
   }
+  if (s.segments.size() > 1) {
+    o << "| **simulator restarted** | **" << s.segments.size() - 1 << "x: the run has " << s.segments.size()
+      << " segments, each restarted world put after the previous one on one timeline (starts at sim time";
+    for (std::size_t i = 1; i < s.segments.size(); ++i) o << (i > 1 ? "," : "") << " " << num(s.segments[i].start_t_s, 1) << " s";
+    o << ")** |\n";
+  }
+  if (s.truth_refused > 0) {
+    o << "| **truth refused** | **" << s.truth_refused
+      << " truth samples from a writer other than the simulator the monitor believed (a stranger or a second sim "
+         "on this tag) were not counted** |\n";
+  }
   o << "| real-time factor (last truth) | " << num(s.rtf) << " |\n";
   o << "| monitor ended | " << md_escape(ctx.end_reason) << " after " << num(ctx.wall_duration_s, 1) << " s wall |\n";
   o << "| collisions involving a robot | " << s.collisions.total() << " |\n";

@@ -14,7 +14,15 @@ nlohmann::json status_json(const RunMetrics& m, const std::map<std::uint32_t, do
   };
   put(out, "sim_time_s", m.sim_time_s());
   put(out, "rtf", m.rtf());
-  put(out, "coverage", m.coverage_so_far());
+  // so far, over the frames settled (a few frames behind the newest, when their claims are in): what robots
+  // detected and followed, beside what their cameras merely showed
+  const CoverageSummary cov = m.coverage().summary();
+  nlohmann::json coverage = {{"frames", cov.frames}};
+  put(coverage, "in_view", cov.mean_in_view());
+  put(coverage, "detected", cov.mean_detected());
+  put(coverage, "followed", cov.mean_followed());
+  put(coverage, "all_followed", cov.all_followed());
+  out["coverage"] = coverage;
   std::set<std::uint32_t> ids;
   for (const auto& [id, r] : m.latest_robots()) ids.insert(id);
   for (const auto& [id, c] : m.latest_claims()) ids.insert(id);

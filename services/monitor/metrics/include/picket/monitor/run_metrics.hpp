@@ -24,6 +24,7 @@
 #include "picket/monitor/metric.hpp"
 #include "picket/monitor/stuck_metric.hpp"
 #include "picket/monitor/truth_frame.hpp"
+#include "picket/monitor/truth_source.hpp"
 #include "picket/scenario/scenario.hpp"
 
 namespace picket::monitor {
@@ -254,6 +255,8 @@ struct RunSummary {
   SelectionCounts selection;                           // over all robots
   std::map<std::string, std::size_t> event_counts;     // per event kind
   std::vector<FollowTable> follow_tables;              // one per followed intruder
+  std::vector<TruthSegment> segments;                  // one per simulator writer believed (restarts)
+  std::uint64_t truth_refused{0};                      // truth samples from writers not believed
 };
 
 // Accumulates a run's truth, claims and events and summarises them. Claims may arrive before or
@@ -271,6 +274,11 @@ class RunMetrics {
   void add_event(const EventSample& event);
   // Counts a claim the monitor refused to credit (forged, or out of bounds), by reason.
   void add_refused_claim(std::uint32_t robot_id, const std::string& reason);
+  // A new simulator's truth begins (the first, or one after a restart): recorded, and contacts that were
+  // ongoing end with the old world.
+  void begin_segment(const TruthSegment& segment);
+  // The truth samples refused so far (from writers the monitor does not believe).
+  void set_truth_refused(std::uint64_t n) { truth_refused_ = n; }
 
   // Everything, summarised.
   RunSummary summary() const;
@@ -335,6 +343,8 @@ class RunMetrics {
 
   std::size_t frames_{0};
   std::uint64_t frames_missed_{0};
+  std::vector<TruthSegment> segments_;
+  std::uint64_t truth_refused_{0};
   std::optional<std::uint64_t> last_frame_;
   double first_t_s_{kNaN};
   double last_t_s_{kNaN};

@@ -8,7 +8,6 @@
 
 #include <opencv2/core.hpp>
 
-#include "picket/scenario/scenario.hpp"
 
 namespace picket::monitor {
 
@@ -20,13 +19,9 @@ struct CameraImage {
   std::vector<std::uint8_t> rgb;    // width*height*3, R G B, row 0 at the top
 };
 
-// Marks pixels whose chromaticity is close to one intruder's painted colour (a lighting-tolerant
-// colour threshold); returns a BGR image, each match painted in its intruder's colour, black elsewhere.
-cv::Mat intruder_mask(const CameraImage& image, const std::vector<scenario::Intruder>& intruders);
-
-// Draws, left to right, each robot's camera image and its mask into `strip` (a canvas region),
-// labelled with the robot id; robots without an image get a grey tile.
+// Draws, left to right, each robot's camera image and its mask (`masks`: BGR images, e.g. from RobotMasks)
+// into `strip` (a canvas region), labelled with the robot id; robots without an image or mask get a grey tile.
 void draw_mosaic(cv::Mat& strip, const std::map<std::uint32_t, CameraImage>& images,
-                 const std::vector<scenario::Intruder>& intruders);
+                 const std::map<std::uint32_t, cv::Mat>& masks);
 
 }  // namespace picket::monitor

@@ -39,6 +39,7 @@ class PicketPolicy : public Policy {
   void observe_fleet(std::uint32_t self_id, std::span<const PeerClaim> claims) override;
   Decision decide(const SonarScan& sonar, const ImageView& image) override;
   std::span<const cv::Mat> masks() const override { return detector_.masks(); }
+  std::span<const ColourClass> mask_classes() const override { return detector_.classes(); }
   std::uint64_t bad_frames() const override { return bad_frames_; }
 
   // the intruder tracks this robot knows of (after the last decide)

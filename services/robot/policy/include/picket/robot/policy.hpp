@@ -72,6 +72,8 @@ class Policy {
   virtual Decision decide(const SonarScan& sonar, const ImageView& image) = 0;
   // one CV_8U mask per colour class from the last segmented frame (empty unless enabled)
   virtual std::span<const cv::Mat> masks() const = 0;
+  // the colour class of each mask, in the same order (the monitor paints and labels them)
+  virtual std::span<const ColourClass> mask_classes() const { return {}; }
   // frames whose image was unusable so far
   virtual std::uint64_t bad_frames() const = 0;
 };
