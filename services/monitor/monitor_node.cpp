@@ -202,7 +202,11 @@ std::optional<TruthSource::Admission> MonitorNode::admit_truth(const picket_msg_
 bool MonitorNode::from_believed_sim(const dds_sample_info_t& info) const {
   if (!believed_participant_) return true;  // before the first truth: nothing to compare with yet
   const auto who = event_reader_.publication_identity(info.publication_handle);
-  return who && who->participant == *believed_participant_;
+  if (!who) return false;
+  if (who->participant == *believed_participant_) return true;
+  // a restarted sim speaks on sim/events before its first truth: believed once the old sim has left
+  const auto matched = truth_reader_.matched_publications();
+  return std::find(matched.begin(), matched.end(), believed_handle_) == matched.end();
 }
 
 void MonitorNode::drain_truth() {
