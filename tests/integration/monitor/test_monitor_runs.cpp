@@ -11,6 +11,7 @@
 #include <fstream>
 #include <thread>
 
+#include "picket/wire/sample.hpp"
 #include "sim_harness.hpp"
 
 using namespace picket::testing;
@@ -241,4 +242,46 @@ TEST_CASE("a restarted sim is a new segment of the same run, nothing dropped or 
   CHECK(m["sim_time_s"]["last_s"].get<double>() == Approx(second_start + 3.0).margin(0.2));
   CHECK(m["truth_refused"] == 0);
   CHECK(read_file(out + "/report.md").find("simulator restarted") != std::string::npos);
+}
+
+TEST_CASE("truth from a stranger on the sim's topic is refused and counted, the run's numbers untouched",
+          "[monitor][integration]") {
+  Run run(open_field(), 1, 60.0, false);
+  run.add_robot(1);
+  // a second participant on the fleet's tag publishes "truth": a far-future frame with a robot in contact
+  picket::wire::Participant stranger;
+  picket::wire::Writer<picket_msg_WorldTruth> forged(stranger, std::string(picket::wire::kSimTruthTopic),
+                                                     picket::wire::Profile::kTruth);
+  const std::string scenario = "monitor_test";
+  std::vector<std::string> names{"robot_1", "wall_n"};
+  std::vector<picket_msg_ContactTruth> contacts(1);
+  contacts[0].a = picket::wire::borrow(names[0]);
+  contacts[0].b = picket::wire::borrow(names[1]);
+  // wait until the monitor believes the real sim (it has frames), then forge for 2 s
+  const auto deadline = std::chrono::steady_clock::now() + 120s;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const json st = read_json(run.out + "/status.json");
+    if (st.is_object() && st.value("frames", 0) > 20) break;
+    std::this_thread::sleep_for(100ms);
+  }
+  REQUIRE(forged.wait_for_readers(1, std::chrono::seconds(10)));  // the monitor's truth reader
+  int sent = 0;
+  for (int i = 0; i < 100; ++i, ++sent) {
+    picket_msg_WorldTruth t{};
+    t.frame = (1ull << 62) + static_cast<std::uint64_t>(i);
+    t.sim_time_ns = static_cast<std::int64_t>(1e12);
+    t.scenario = picket::wire::borrow(scenario);
+    t.contacts = picket::wire::borrow_seq(contacts);
+    forged.write(t);
+    std::this_thread::sleep_for(20ms);
+  }
+  const json m = run.finish();
+  INFO(run.logs());
+  REQUIRE(m.is_object());
+  CHECK(m["truth_refused"].get<int>() > 0);
+  CHECK(m["truth_refused"].get<int>() <= sent);
+  CHECK(m["segments"].size() == 1);
+  CHECK(m["collisions"]["total"] == 0);                      // the forged contact is not counted
+  CHECK(m["sim_time_s"]["last_s"].get<double>() < 61.0);     // nor its far-future time
+  CHECK(read_file(run.out + "/report.md").find("truth refused") != std::string::npos);
 }
