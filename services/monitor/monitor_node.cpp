@@ -200,9 +200,16 @@ std::optional<TruthSource::Admission> MonitorNode::admit_truth(const picket_msg_
 }
 
 bool MonitorNode::from_believed_sim(const dds_sample_info_t& info) const {
-  if (!believed_participant_) return true;  // before the first truth: nothing to compare with yet
+  // asked for every event, so the writer's identity is cached while it is matched: the sim's last event
+  // ("stopping") is often read after the sim has left
   const auto who = event_reader_.publication_identity(info.publication_handle);
-  if (!who) return false;
+  if (!believed_participant_) return true;  // before the first truth: nothing to compare with yet
+  if (!who) {
+    // a writer gone before its identity was read: believed only once the believed sim has left too (its
+    // last words), never while the sim is there
+    const auto matched = truth_reader_.matched_publications();
+    return std::find(matched.begin(), matched.end(), believed_handle_) == matched.end();
+  }
   if (who->participant == *believed_participant_) return true;
   // a restarted sim speaks on sim/events before its first truth: believed once the old sim has left
   const auto matched = truth_reader_.matched_publications();
