@@ -126,6 +126,8 @@ def cmd_up(args, quiet=False):
         sim_argv += ["--wait-robots", str(len(ids))]
     if rtf:
         sim_argv += ["--rtf", str(rtf)]
+    # sensor faults (picket fault latency / drop-frames): the sim re-reads this file when it changes
+    sim_argv += ["--fault-file", os.path.join(run, "sensor_faults.txt")]
     procs = {"meta": {"scenario": scenario, "scenario_name": name, "clock": args.clock, "policy": args.policy,
                       "config": config, "run": run, "no_video": args.no_video,
                       # a fleet's own discovery tag keeps it apart from other fleets; PICKET_DDS_TAG

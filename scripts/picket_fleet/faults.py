@@ -1,14 +1,15 @@
 """faults on a running fleet: network faults between its namespaces (nft on the receiving side's input
 hook, tc tbf), process faults by signal; each one logged with its wall and sim time in faults.jsonl"""
 
+import json
 import os
 import signal
 import subprocess
 import time
 
 from . import fleet, netns
-from .health import sim_time_now, wait_healthy
-from .runs import LIVE, ROOT, BIN, UserError, current_run, live_records, load_procs, log_event, newest, send, state_of
+from .health import log_size, sim_time_now, wait_healthy
+from .runs import LIVE, ROOT, BIN, UserError, current_run, failure_reason, live_records, load_procs, log_event, newest, send, state_of
 
 
 def need_net(procs):
@@ -69,9 +70,9 @@ def loss(run, procs, robots, percent, direction):
             # not twice at a robot of the group that already drops everything it receives)
             if srcs and not (direction == "both" and other in hosts):
                 rules[other].append(f"ip saddr {addr_set(net, srcs)} meta l4proto udp numgen random mod 100 < {pc} drop")
-    netns.nft_rules(net, rules, tag)
+    ruled = netns.nft_rules(net, rules, tag)
     rec = {"id": fid, "t": sim_time_now(run), "fault": "loss", "action": "inject", "robots": robots,
-           "percent": pc, "direction": direction}
+           "percent": pc, "direction": direction, "hosts": ruled}
     log_event(run, rec)
     return rec
 
@@ -91,9 +92,9 @@ def partition(run, procs, robots, oneway=None):
     if oneway in (None, "out"):
         for h in outside:
             rules[h].append(f"ip saddr {addr_set(net, group)} drop")
-    netns.nft_rules(net, rules, tag)
+    ruled = netns.nft_rules(net, rules, tag)
     rec = {"id": fid, "t": sim_time_now(run), "fault": "partition", "action": "inject", "robots": robots,
-           "direction": oneway or "both"}
+           "direction": oneway or "both", "hosts": ruled}
     log_event(run, rec)
     return rec
 
@@ -110,22 +111,157 @@ def bandwidth(run, procs, robots, rate, direction):
 
 
 def heal_network(run, procs, fid=None):
-    """removes the rules of fault `fid` (every network fault when None)"""
+    """removes the rules of fault `fid` (every network fault when None), on every host at once. The record's
+    wall time is taken before the first rule goes (a window 'until the heal' ends before any host hears
+    again); healed_wall after the last one went, and heal_s between them"""
     net = procs["meta"].get("net")
     if not net:
-        return
+        return None
+    t0 = time.time()
+    t_sim = sim_time_now(run)
+    try:
+        size = os.path.getsize(os.path.join(run, "truth.jsonl"))
+    except OSError:
+        size = 0
     if fid is None:
         netns.flush_rules(net)
     else:
-        for h in net["hosts"].values():
-            p = subprocess.run(["ip", "netns", "exec", h["ns"], "nft", "-a", "list", "chain", "inet", netns.TABLE,
-                                "input"], capture_output=True, text=True)
-            for ln in p.stdout.splitlines():
-                if f'comment "fault-{fid}"' in ln and "# handle" in ln:
-                    handle = ln.rsplit("# handle", 1)[1].strip()
-                    subprocess.run(["ip", "netns", "exec", h["ns"], "nft", "delete", "rule", "inet", netns.TABLE,
-                                    "input", "handle", handle], capture_output=True)
-    log_event(run, {"t": sim_time_now(run), "fault": "network", "action": "heal", "of": fid})
+        hosts = next((e.get("hosts") for e in reversed(_faults_log(run)) if e.get("id") == fid and
+                      e.get("action") == "inject"), None)
+        netns.remove_rules(net, f"fault-{fid}", hosts)
+    t1 = time.time()
+    return log_event(run, {"t": t_sim, "wall": round(t0, 3), "truth_offset": size, "fault": "network",
+                           "action": "heal", "of": fid, "healed_wall": round(t1, 3), "heal_s": round(t1 - t0, 3)})
+
+
+def _faults_log(run):
+    try:
+        with open(os.path.join(run, "faults.jsonl")) as f:
+            return [json.loads(ln) for ln in f if ln.strip()]
+    except (OSError, ValueError):
+        return []
+
+
+SENSOR_FILE = "sensor_faults.txt"  # the sim's --fault-file: 'latency_ms SPEC' / 'drop_pct SPEC' lines
+SENSOR_KEYS = {"latency": ("latency_ms", 10000.0, "ms"), "drop": ("drop_pct", 100.0, "%")}
+SENSOR_APPLY_S = 5.0  # the sim re-reads the file once per report period (1 s); a loaded machine lags
+
+
+def sensor_state(run):
+    """the sensor faults the fault file asks for: {"latency_ms": {"all"|id: v}, "drop_pct": {...}}"""
+    state = {"latency_ms": {}, "drop_pct": {}}
+    try:
+        with open(os.path.join(run, SENSOR_FILE)) as f:
+            lines = f.read().splitlines()
+    except OSError:
+        return state
+    for ln in lines:
+        words = ln.split("#", 1)[0].split()
+        if len(words) != 2 or words[0] not in state:
+            continue
+        for item in words[1].split(","):
+            who, _, v = item.rpartition(":")
+            state[words[0]][who or "all"] = float(v)
+    return state
+
+
+def sensor_text(state):
+    out = ["# written by picket fault latency / drop-frames; the sim re-reads it when it changes"]
+    for key in ("latency_ms", "drop_pct"):
+        items = [(w, v) for w, v in state[key].items() if v > 0]
+        # 'all' first: a robot's own value then overrides it
+        items.sort(key=lambda wv: (wv[0] != "all", int(wv[0]) if wv[0] != "all" else 0))
+        if items:
+            out.append(f"{key} " + ",".join(f"{w}:{v:g}" for w, v in items))
+    return "\n".join(out) + "\n"
+
+
+def sensor_none(state):
+    return not any(v > 0 for d in state.values() for v in d.values())
+
+
+def write_sensor_faults(run, procs, state):
+    """writes the fault file and waits until the sim says it applies it (its log: 'sensor faults now: ...');
+    returns what the sim says, or raises with why not"""
+    sim = newest(procs, "sim")
+    if sim is None or state_of(sim) not in LIVE:
+        raise UserError("the fleet's simulator is not running (sensor faults are injected by the sim)", 1)
+    if "--fault-file" not in sim["argv"]:
+        raise UserError("this fleet's simulator was started without --fault-file (a fleet from an older "
+                        "picket): 'picket down', then 'picket up' again", 1)
+    if state_of(sim) == "stopped":
+        raise UserError("the fleet's simulator is paused; 'picket fault sim resume' first", 1)
+    before = sensor_state(run)
+    path = os.path.join(run, SENSOR_FILE)
+    off = log_size(sim["log"])
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(sensor_text(state))
+    os.replace(tmp, path)
+    if sensor_text(before) == sensor_text(state):
+        return "unchanged"
+    deadline = time.time() + SENSOR_APPLY_S
+    while time.time() < deadline:
+        try:
+            with open(sim["log"], errors="replace") as f:
+                f.seek(off)
+                for ln in f:
+                    if "sensor faults now: " in ln:
+                        return ln.split("sensor faults now: ", 1)[1].strip()
+                    if "fault file not applied: " in ln:
+                        raise UserError(f"the simulator refused the fault file: "
+                                        f"{ln.split('fault file not applied: ', 1)[1].strip()}", 1)
+        except OSError:
+            pass
+        if state_of(sim) not in LIVE:
+            raise UserError(f"the simulator exited: {failure_reason(sim['log'])}", 1)
+        time.sleep(0.1)
+    raise UserError(f"the simulator did not apply the sensor faults within {SENSOR_APPLY_S:g} s "
+                    f"(its log: {failure_reason(sim['log'])})", 1)
+
+
+def sensor_fault(run, procs, kind, value, robots, all_robots):
+    """sensor latency (ms) or frame drops (percent) the sim injects for robots (or every robot); 0 removes
+    it; logged in faults.jsonl once the sim applies it"""
+    key, top, unit = SENSOR_KEYS[kind]
+    if not (value == value and 0 <= value <= top):
+        raise UserError(f"{kind} {value}: expected {unit} in [0, {top:g}] (0 removes it)")
+    known = fleet.live_robot_ids(procs)
+    if all_robots or not robots:
+        who = ["all"]
+    else:
+        bad = [r for r in robots if r not in known]
+        if bad:
+            raise UserError(f"robots {bad}: this fleet's running robots are {known}")
+        who = [str(r) for r in robots]
+    state = sensor_state(run)
+    if who == ["all"]:
+        state[key] = {"all": value}  # every robot: per-robot values of this kind go
+    else:
+        for w in who:
+            state[key][w] = value
+    fid = fault_id(run)
+    now = write_sensor_faults(run, procs, state)
+    rec = {"id": fid, "t": sim_time_now(run), "fault": f"sensor_{kind}", "action": "inject" if value else "heal",
+           "robots": "all" if who == ["all"] else robots, key: value, "sim_says": now}
+    log_event(run, rec)
+    return rec
+
+
+def heal_sensors(run, procs):
+    """no injected latency or frame drops any more (when the sim runs and has any)"""
+    state = sensor_state(run)
+    if sensor_none(state):
+        return None
+    sim = newest(procs, "sim")
+    if sim is None or state_of(sim) != "running":
+        # a dead or paused sim: the empty file applies when it runs again
+        with open(os.path.join(run, SENSOR_FILE), "w") as f:
+            f.write(sensor_text({"latency_ms": {}, "drop_pct": {}}))
+        return "sensor faults removed (applied when the sim runs again)"
+    now = write_sensor_faults(run, procs, {"latency_ms": {}, "drop_pct": {}})
+    log_event(run, {"t": sim_time_now(run), "fault": "sensor", "action": "heal", "sim_says": now})
+    return f"sensor faults removed (sim: {now})"
 
 
 def process_fault(run, procs, target, action, robot_id=None):
@@ -186,6 +322,9 @@ def heal_all(run, procs):
         if state_of(rec) not in LIVE and not rec.get("removed"):
             new, why = fleet.restart_robot(run, procs, rid)
             done.append(f"robot {rid} restarted" + (f", not healthy: {why}" if why else ""))
+    sensors = heal_sensors(run, procs)
+    if sensors:
+        done.append(sensors)
     log_event(run, {"t": sim_time_now(run), "fault": "all", "action": "heal", "done": done})
     return done
 
@@ -207,6 +346,14 @@ def add_parser(sub):
     q.add_argument("--robot", type=int, action="append", default=[])
     q.add_argument("--all", action="store_true")
     q.add_argument("--direction", choices=["in", "out", "both"], default="both")
+    q = fs.add_parser("latency", help="the sim sends robots' sensor frames this late (wall ms; 0 removes it)")
+    q.add_argument("--ms", type=float, required=True)
+    q.add_argument("--robot", type=int, action="append", default=[], help="a robot id (default: every robot)")
+    q.add_argument("--all", action="store_true", help="every robot (the default)")
+    q = fs.add_parser("drop-frames", help="the sim withholds a share of robots' sensor frames (0 removes it)")
+    q.add_argument("--pct", type=float, required=True)
+    q.add_argument("--robot", type=int, action="append", default=[], help="a robot id (default: every robot)")
+    q.add_argument("--all", action="store_true", help="every robot (the default)")
     for target in ("robot", "sim", "monitor"):
         q = fs.add_parser(target, help=f"a process fault of the {target}")
         acts = {"robot": ["kill", "pause", "resume", "restart"], "sim": ["kill", "pause", "resume", "restart"],
@@ -246,6 +393,13 @@ def cmd_fault(args):
             time.sleep(args.for_s)
             heal_network(run, procs, rec["id"])
             print(f"picket fault {rec['id']}: healed after {args.for_s:g} s")
+    elif args.fault in ("latency", "drop-frames"):
+        kind = "latency" if args.fault == "latency" else "drop"
+        value = args.ms if kind == "latency" else args.pct
+        rec = sensor_fault(run, procs, kind, value, args.robot, args.all)
+        who = "every robot" if rec["robots"] == "all" else f"robots {rec['robots']}"
+        what = f"sensor latency {value:g} ms" if kind == "latency" else f"{value:g} % of sensor frames dropped"
+        print(f"picket fault {rec['id']}: {what} on {who}; the sim applies: {rec['sim_says']}")
     elif args.fault == "bandwidth":
         robots = robot_hosts(procs, args.robot, args.all)
         rec = bandwidth(run, procs, robots, args.rate, args.direction)

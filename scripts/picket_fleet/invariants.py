@@ -2,7 +2,8 @@
 verdicts out; no processes, no DDS)
 
 A frame is a truth.jsonl line: {"t", "frame", "robots": {id: [x, y, yaw, speed, online, answered,
-watchdog_stopped, session]}, ...}; a claim line is {"claim": id, "t", "target", "mode"}. Windows are
+watchdog_stopped, session, left, right, frames_dropped, injected_latency_ms, last_answered_frame]}, ...}
+(older records end after session or after the wheels); a claim line is {"claim": id, "t", "target", "mode"}. Windows are
 the faults.jsonl records of the events (their unix time against the sim's own wall clock in each frame,
 with the byte offset where the record stood as a bound), or plain byte offsets; a sim restart (its
 clocks start at 0 again) never confuses before and after."""
@@ -152,6 +153,41 @@ def check_no_drive(record, start, end, rid, watchdog_s):
     if pushers:
         detail += f"; pushed {pushed:.3f} m in contact with {', '.join(sorted(pushers))}"
     return {"check": "no drive without brain", "robot": rid, "ok": driven <= limit, "detail": detail}
+
+
+IN_FLIGHT_S = 0.2  # answers that passed the sim's input before the cut, still counted just after it
+
+
+def check_cut(record, start, end, rid, in_flight_s=IN_FLIGHT_S):
+    """a partitioned robot's answers do not reach the sim: between the cut (every rule in place) and the
+    heal (before the first rule goes), the sim accepts no answer to a frame it published after the cut,
+    and none at all later than `in_flight_s` after it (those sent before the cut may still be in the
+    sim's socket or reader when the rules go in; nothing sent after can be)"""
+    frames = window(record, start, end)
+    rows = [(fr, fr["robots"][str(rid)]) for fr in frames if str(rid) in fr["robots"]]
+    if len(rows) < 2:
+        return {"check": "answers cut", "robot": rid, "ok": None, "detail": "no frames in the window"}
+    t0 = rows[0][0]["t"]
+    first_frame = rows[0][0]["frame"]
+    in_flight = late = post_cut = 0
+    prev = rows[0][1][5]
+    for fr, row in rows[1:]:
+        if fr["t"] < t0:  # a sim restart inside the window: a new world
+            break
+        grew = row[5] - prev
+        prev = row[5]
+        if grew <= 0:
+            continue
+        if len(row) > 12 and row[12] is not None and row[12] >= first_frame:
+            post_cut += grew
+        elif fr["t"] - t0 <= in_flight_s:
+            in_flight += grew
+        else:
+            late += grew
+    span = rows[-1][0]["t"] - t0
+    detail = (f"over {span:.2f} s: {in_flight} answers counted within {in_flight_s:g} s of the cut (sent before "
+              f"it), {late} later, {post_cut} to frames published after it")
+    return {"check": "answers cut", "robot": rid, "ok": late == 0 and post_cut == 0, "detail": detail}
 
 
 def first_answer_after(frames, rid):

@@ -101,6 +101,7 @@ def one_fault(run, procs, rng, n, out):
             checks.append(invariants.check_no_drive(record, inject, heal, rid, wd))
     if kind in ("partition", "partition_oneway"):
         for rid in targets:
+            checks.append(invariants.check_cut(record, inject, heal, rid))
             checks.append(invariants.check_answers_after(record, heal, rid))
     if kind == "robot_kill" and meta.get("policy") == "picket":
         checks.append(invariants.check_followed_again(record, inject["truth_offset"], one[0]))

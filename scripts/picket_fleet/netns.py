@@ -98,8 +98,6 @@ def add_host(run, net, host):
     # multicast (DDS discovery) leaves through pk0
     sh("ip", "-n", ns, "route", "add", "224.0.0.0/4", "dev", IFACE)
     sh("ip", "netns", "exec", ns, "nft", "add", "table", "inet", TABLE)
-    sh("ip", "netns", "exec", ns, "nft", "add", "chain", "inet", TABLE, "input",
-       "{ type filter hook input priority 0; }")
     cfg = write_dds_config(run, host)
     net["hosts"][host] = {"ns": ns, "addr": addr, "hub_if": hub_if, "dds_config": cfg}
     return net["hosts"][host]
@@ -115,32 +113,74 @@ def destroy(net):
     return left
 
 
-def nft_rules(net, rules, comment):
-    """adds rules {host: [rule, ...]} to the hosts' input chains, one nft transaction per host, all hosts
-    at once (a fault takes effect everywhere within one nft call, not host after host)"""
+def parallel(jobs):
+    """runs [(host, argv, stdin text or None)] all at once; returns {host: error} of those that failed. A
+    fault and its heal take effect on every host within one round of these calls, not host after host
+    (under load one `ip netns exec` takes 0.1-1 s; a heal done host by host left the sim hearing a robot
+    seconds before the robot's last rule went)"""
     running = []
+    for host, argv, text in jobs:
+        p = subprocess.Popen(argv, stdin=subprocess.PIPE if text is not None else subprocess.DEVNULL,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        if text is not None:
+            p.stdin.write(text)
+            p.stdin.close()
+        running.append((host, p))
+    errors = {}
+    for host, p in running:
+        out, err = p.stdout.read(), p.stderr.read()  # a few lines at most: no pipe fills up
+        p.wait()
+        if p.returncode != 0:
+            errors[host] = (err or out).strip()
+    return errors
+
+
+def fault_chain(comment):
+    return comment  # "fault-<id>": each fault has its own base chain, so healing it is one delete
+
+
+def nft_rules(net, rules, comment):
+    """adds rules {host: [rule, ...]} in a chain of their own (named after the fault) on the hosts' input
+    hook, one nft transaction per host, all hosts at once; returns the hosts that got rules"""
+    chain = fault_chain(comment)
+    jobs = []
     for host, lines in rules.items():
         if not lines:
             continue
-        script = "".join(f'add rule inet {TABLE} input {r} comment "{comment}"\n' for r in lines)
-        p = subprocess.Popen(["ip", "netns", "exec", net["hosts"][host]["ns"], "nft", "-f", "-"],
-                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        p.stdin.write(script)
-        p.stdin.close()
-        running.append((host, p))
-    errors = []
-    for host, p in running:
-        if p.wait() != 0:
-            errors.append(f"{host}: {p.stderr.read().strip()}")
+        script = f"add chain inet {TABLE} {chain} {{ type filter hook input priority 0; }}\n"
+        script += "".join(f'add rule inet {TABLE} {chain} {r} comment "{comment}"\n' for r in lines)
+        jobs.append((host, ["ip", "netns", "exec", net["hosts"][host]["ns"], "nft", "-f", "-"], script))
+    errors = parallel(jobs)
     if errors:
-        raise UserError("nft refused: " + "; ".join(errors), 1)
+        raise UserError("nft refused: " + "; ".join(f"{h}: {e}" for h, e in errors.items()), 1)
+    return [h for h, _, _ in jobs]
+
+
+def remove_rules(net, comment, hosts=None):
+    """deletes one fault's chain on its hosts (every host when not known), all at once"""
+    chain = fault_chain(comment)
+    jobs = [(h, ["ip", "netns", "exec", net["hosts"][h]["ns"], "nft", "delete", "chain", "inet", TABLE, chain], None)
+            for h in (hosts or net["hosts"]) if h in net["hosts"]]
+    errors = parallel(jobs)
+    bad = {h: e for h, e in errors.items() if "No such file or directory" not in e}
+    if bad:
+        raise UserError("nft refused to remove a fault: " + "; ".join(f"{h}: {e}" for h, e in bad.items()), 1)
 
 
 def flush_rules(net):
-    for h in net["hosts"].values():
-        sh("ip", "netns", "exec", h["ns"], "nft", "flush", "chain", "inet", TABLE, "input", check=False)
-        sh("ip", "netns", "exec", h["ns"], "tc", "qdisc", "del", "dev", IFACE, "root", check=False)
-        sh("ip", "netns", "exec", net["hub"], "tc", "qdisc", "del", "dev", h["hub_if"], "root", check=False)
+    """every fault's chain and every tbf gone, on every host at once (one nft transaction per host: the
+    table is replaced by an empty one)"""
+    jobs = []
+    script = f"delete table inet {TABLE}\nadd table inet {TABLE}\n"
+    for name, h in net["hosts"].items():
+        jobs.append((name, ["ip", "netns", "exec", h["ns"], "nft", "-f", "-"], script))
+        jobs.append((name + ":tc", ["tc", "-n", h["ns"], "qdisc", "del", "dev", IFACE, "root"], None))
+        jobs.append((name + ":tc-hub", ["tc", "-n", net["hub"], "qdisc", "del", "dev", h["hub_if"], "root"], None))
+    errors = parallel(jobs)
+    # a qdisc that was never set cannot be deleted: not an error
+    bad = {h: e for h, e in errors.items() if ":tc" not in h}
+    if bad:
+        raise UserError("nft refused to remove the faults: " + "; ".join(f"{h}: {e}" for h, e in bad.items()), 1)
 
 
 def tbf(net, host, rate, direction):

@@ -91,7 +91,8 @@ int check_policy(const std::string& name, const std::string& config_path) {
 
 // one frame of truth as one compact JSON line: t, frame, wall (the sim's wall clock), rx (unix time it
 // arrived here), robots {id: [x, y, yaw, speed, online, answered, watchdog_stopped, session, left wheel,
-// right wheel (applied, rad/s)]},
+// right wheel (applied, rad/s), frames the sim withheld (injected drops), injected latency (ms), the
+// newest frame it answered]},
 // intruders {name: [x, y]}, contacts [[a, b]]
 json frame_line(const picket_msg_WorldTruth& w) {
   json robots = json::object();
@@ -105,7 +106,7 @@ json frame_line(const picket_msg_WorldTruth& w) {
   for (std::uint32_t i = 0; i < w.robots._length; ++i) {
     const picket_msg_RobotTruth& r = w.robots._buffer[i];
     json row = {nullptr, nullptr, nullptr, nullptr, r.online, r.frames_answered, r.watchdog_stopped, r.session,
-                r.left_rad_s, r.right_rad_s};
+                r.left_rad_s, r.right_rad_s, r.frames_dropped, r.injected_latency_ms, r.last_answered_frame};
     if (auto b = bodies.find(r.robot_id); b != bodies.end()) {
       const picket_msg_BodyTruth& body = *b->second;
       row[0] = body.x_m;

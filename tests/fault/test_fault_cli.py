@@ -99,6 +99,8 @@ class Faults(unittest.TestCase):
         heal = self.last_event("network")
         time.sleep(3)
         rec = self.record()
+        print(f"  heal took {heal['heal_s']:.3f} s (every host's rules removed at once)", flush=True)
+        self.check(inv.check_cut(rec, ev, heal, robot))
         self.check(inv.check_no_drive(rec, ev, heal, robot, self.meta["watchdog_s"]))
         self.check(inv.check_answers_after(rec, heal, robot))
 

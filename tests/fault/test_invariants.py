@@ -164,6 +164,44 @@ class Window(unittest.TestCase):
         self.assertEqual(got[0]["rx"], 1005)
 
 
+def cut_frame(i, answered, last_frame):
+    """frame i (16 Hz) of robot 1 with its answered count and the newest frame it answered"""
+    fr = frame(0.0625 * i, {1: (0, 0, 0.0, True, answered)})
+    fr["frame"] = i
+    fr["robots"]["1"] += [0.0, 0.0, 0, 0.0, last_frame]
+    return fr
+
+
+class Cut(unittest.TestCase):
+    def test_answers_in_flight_at_the_cut_pass(self):
+        # cut at frame 8: two answers (to frames 7 and 8... sent before the cut) counted in the next 0.125 s
+        lines = [cut_frame(i, i, i - 1) for i in range(8)]
+        lines += [cut_frame(8, 8, 7), cut_frame(9, 9, 7), cut_frame(10, 9, 7)]
+        lines += [cut_frame(i, 9, 7) for i in range(11, 40)]
+        text, rec = record(lines)
+        r = inv.check_cut(rec, offset_of(text, 8), None, 1)
+        self.assertTrue(r["ok"], r["detail"])
+        self.assertIn("1 answers counted within", r["detail"])
+
+    def test_an_answer_to_a_frame_after_the_cut_fails(self):
+        lines = [cut_frame(i, i, i - 1) for i in range(8)]
+        lines += [cut_frame(8, 8, 7), cut_frame(9, 9, 8)]  # frame 8 was published after the cut
+        lines += [cut_frame(i, 9, 8) for i in range(10, 40)]
+        text, rec = record(lines)
+        r = inv.check_cut(rec, offset_of(text, 8), None, 1)
+        self.assertFalse(r["ok"], r["detail"])
+        self.assertIn("1 to frames published after it", r["detail"])
+
+    def test_a_late_answer_fails(self):
+        # an answer to an old frame counted 1 s after the cut: held somewhere the cut should have stopped
+        lines = [cut_frame(i, i, i - 1) for i in range(8)]
+        lines += [cut_frame(i, 8, 7) for i in range(8, 24)] + [cut_frame(24, 9, 7)]
+        text, rec = record(lines)
+        r = inv.check_cut(rec, offset_of(text, 8), None, 1)
+        self.assertFalse(r["ok"], r["detail"])
+        self.assertIn("1 later", r["detail"])
+
+
 class Table(unittest.TestCase):
     def test_fail_is_bold(self):
         rows = [{"n": 1, "t": 3.0, "fault": "partition", "targets": [1],
