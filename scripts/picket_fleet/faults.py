@@ -36,14 +36,6 @@ def check_percent(p):
     return int(round(p))
 
 
-def addr(net, host):
-    return net["hosts"][host]["addr"]
-
-
-def addr_set(net, hosts):
-    return "{ " + ", ".join(addr(net, h) for h in hosts) + " }"
-
-
 def fault_id(run):
     try:
         with open(os.path.join(run, "faults.jsonl")) as f:
@@ -52,27 +44,28 @@ def fault_id(run):
         return 0
 
 
+UDP_SHARE = "meta l4proto udp numgen random mod 100 < {pc} drop"
+
+
 def loss(run, procs, robots, percent, direction):
-    """drops `percent` % of the datagrams a robot receives (in), sends (out: dropped on arrival), or both"""
+    """drops `percent` % of the datagrams robots receive (in), send (out), or both; each copy of a multicast
+    datagram on its own (as each receiver would lose it)"""
     net = need_net(procs)
     pc = check_percent(percent)
     fid = fault_id(run)
-    tag = f"fault-{fid}"
-    hosts = [f"r{r}" for r in robots]
-    rules = {h: [] for h in net["hosts"]}
-    for h in hosts:
-        if direction in ("in", "both"):
-            rules[h].append(f"meta l4proto udp numgen random mod 100 < {pc} drop")
-    if direction in ("out", "both"):
-        for other in net["hosts"]:
-            srcs = [h for h in hosts if h != other]
-            # a robot's own datagrams dropped where they arrive: at every other host (and with 'both',
-            # not twice at a robot of the group that already drops everything it receives)
-            if srcs and not (direction == "both" and other in hosts):
-                rules[other].append(f"ip saddr {addr_set(net, srcs)} meta l4proto udp numgen random mod 100 < {pc} drop")
-    ruled = netns.nft_rules(net, rules, tag)
+    group = netns.ports(net, [f"r{r}" for r in robots])
+    drop = UDP_SHARE.format(pc=pc)
+    rules = []
+    if direction in ("in", "both"):
+        rules.append(f"oifname {group} {drop}")
+    if direction == "out":
+        rules.append(f"iifname {group} {drop}")
+    if direction == "both":
+        # what the group sends to the others (what it sends to itself is dropped once, on its way in)
+        rules.append(f"iifname {group} oifname != {group} {drop}")
+    netns.bridge_rules(net, rules, f"fault-{fid}")
     rec = {"id": fid, "t": sim_time_now(run), "fault": "loss", "action": "inject", "robots": robots,
-           "percent": pc, "direction": direction, "hosts": ruled}
+           "percent": pc, "direction": direction}
     log_event(run, rec)
     return rec
 
@@ -82,19 +75,15 @@ def partition(run, procs, robots, oneway=None):
     'out': nobody outside hears them); the group still hears itself"""
     net = need_net(procs)
     fid = fault_id(run)
-    tag = f"fault-{fid}"
-    group = [f"r{r}" for r in robots]
-    outside = [h for h in net["hosts"] if h not in group]
-    rules = {h: [] for h in net["hosts"]}
+    group = netns.ports(net, [f"r{r}" for r in robots])
+    rules = []
     if oneway in (None, "in"):
-        for h in group:
-            rules[h].append(f"ip saddr != {addr_set(net, group)} drop")
+        rules.append(f"oifname {group} iifname != {group} drop")
     if oneway in (None, "out"):
-        for h in outside:
-            rules[h].append(f"ip saddr {addr_set(net, group)} drop")
-    ruled = netns.nft_rules(net, rules, tag)
+        rules.append(f"iifname {group} oifname != {group} drop")
+    netns.bridge_rules(net, rules, f"fault-{fid}")
     rec = {"id": fid, "t": sim_time_now(run), "fault": "partition", "action": "inject", "robots": robots,
-           "direction": oneway or "both", "hosts": ruled}
+           "direction": oneway or "both"}
     log_event(run, rec)
     return rec
 
@@ -124,14 +113,23 @@ def heal_network(run, procs, fid=None):
     except OSError:
         size = 0
     if fid is None:
-        netns.flush_rules(net)
+        netns.flush_rules(net, tbf_hosts(run))
     else:
-        hosts = next((e.get("hosts") for e in reversed(_faults_log(run)) if e.get("id") == fid and
-                      e.get("action") == "inject"), None)
-        netns.remove_rules(net, f"fault-{fid}", hosts)
+        netns.remove_rules(net, f"fault-{fid}")
     t1 = time.time()
     return log_event(run, {"t": t_sim, "wall": round(t0, 3), "truth_offset": size, "fault": "network",
                            "action": "heal", "of": fid, "healed_wall": round(t1, 3), "heal_s": round(t1 - t0, 3)})
+
+
+def tbf_hosts(run):
+    """the hosts a bandwidth fault limited since the last heal of every network fault"""
+    hosts = set()
+    for e in _faults_log(run):
+        if e.get("fault") == "network" and e.get("action") == "heal" and e.get("of") is None:
+            hosts = set()
+        elif e.get("fault") == "bandwidth" and e.get("action") == "inject":
+            hosts.update(f"r{r}" for r in e.get("robots", []))
+    return sorted(hosts)
 
 
 def _faults_log(run):

@@ -263,6 +263,40 @@ def check_followed_again(record, kill_off, rid, within_s=ANSWER_WITHIN_S):
     return {"check": "intruder followed again", "robot": rid, "ok": False, "detail": f"{target} never claimed again"}
 
 
+MONITOR_TAIL_S = 8.0  # the monitor writes its partial record every 5 s of sim time, at most every 2 s wall
+
+
+def check_monitor_crash(before, after, kill_wall, written_wall, tail_s=MONITOR_TAIL_S):
+    """nothing the monitor recorded before a kill -9 is lost: its metrics.json read after the kill parses
+    and holds at least what the one read just before it held (frames, sim time, claims, collisions), and
+    it was written within `tail_s` before the kill (what it had not written yet is all that is lost).
+    before / after: the parsed files (after None when it does not parse); written_wall: its mtime"""
+    if before is None:
+        return {"check": "monitor crash loses nothing recorded", "robot": "-", "ok": None,
+                "detail": "the monitor had recorded nothing before the kill"}
+    if after is None:
+        return {"check": "monitor crash loses nothing recorded", "robot": "-", "ok": False,
+                "detail": "metrics.json does not parse after the kill"}
+
+    def value(m, key):
+        """metrics.json's counts: frames, sim_time_s.last_s, claims.received, collisions.total, events.total"""
+        v = m.get(key, 0)
+        if isinstance(v, dict):
+            v = v.get({"sim_time_s": "last_s", "claims": "received"}.get(key, "total"), 0)
+        return v if isinstance(v, (int, float)) else 0
+
+    keys = ("frames", "sim_time_s", "claims", "collisions", "events")
+    lost = [f"{k} {value(before, k)} -> {value(after, k)}" for k in keys if value(after, k) < value(before, k)]
+    age = kill_wall - written_wall
+    ok = not lost and age <= tail_s
+    detail = (f"metrics.json after the kill: {value(after, 'frames')} frames, {value(after, 'sim_time_s'):.1f} s sim, "
+              f"{value(after, 'claims')} claims (just before it: {value(before, 'frames')} frames), written "
+              f"{age:.1f} s before the kill (at most {tail_s:g})")
+    if lost:
+        detail += "; lost: " + ", ".join(lost)
+    return {"check": "monitor crash loses nothing recorded", "robot": "-", "ok": ok, "detail": detail}
+
+
 def verdict_table(rows):
     """markdown table of nemesis rows: {n, t, fault, targets, checks: [...]}"""
     out = ["| # | sim t (s) | fault | targets | check | robot | verdict | measured |",

@@ -2,8 +2,10 @@
 each robot) has its own namespace, address and veth into the bridge, and a Cyclone config naming its
 interface; nothing leaves these namespaces (the root namespace gets no interface at all).
 
-Faults act on these hosts: nft rules on the receiving side's input hook (loss, partitions, one-way or
-both), tc tbf on a veth (bandwidth). See scripts/fault_netns for what this kernel lets us do."""
+Faults act on these hosts: nft rules on the hub's bridge (loss, partitions, one-way or both), matched by
+the bridge port a datagram comes in on and goes out to, so one nft transaction in one namespace puts a
+fault in place (or heals it) for every host at the same instant; tc tbf on a veth (bandwidth). See
+scripts/fault_netns for what this kernel lets us do."""
 
 import os
 import shutil
@@ -12,7 +14,7 @@ import subprocess
 from .runs import DDS_CONFIG, UserError
 
 IFACE = "pk0"          # every host's interface into the bridge
-TABLE = "picket_fault"  # the nft table faults live in (one per host namespace)
+TABLE = "picket_fault"  # the nft table (family bridge, in the hub) the faults live in
 
 
 def sh(*cmd, check=True):
@@ -60,6 +62,7 @@ def create_hub(net):
     sh("ip", "-n", net["hub"], "link", "set", "lo", "up")
     sh("ip", "-n", net["hub"], "link", "add", net["bridge"], "type", "bridge", "mcast_snooping", "0")
     sh("ip", "-n", net["hub"], "link", "set", net["bridge"], "up")
+    sh("ip", "netns", "exec", net["hub"], "nft", "add", "table", "bridge", TABLE)
 
 
 def write_dds_config(run, name):
@@ -97,7 +100,6 @@ def add_host(run, net, host):
     sh("ip", "-n", ns, "link", "set", IFACE, "up")
     # multicast (DDS discovery) leaves through pk0
     sh("ip", "-n", ns, "route", "add", "224.0.0.0/4", "dev", IFACE)
-    sh("ip", "netns", "exec", ns, "nft", "add", "table", "inet", TABLE)
     cfg = write_dds_config(run, host)
     net["hosts"][host] = {"ns": ns, "addr": addr, "hub_if": hub_if, "dds_config": cfg}
     return net["hosts"][host]
@@ -114,73 +116,71 @@ def destroy(net):
 
 
 def parallel(jobs):
-    """runs [(host, argv, stdin text or None)] all at once; returns {host: error} of those that failed. A
-    fault and its heal take effect on every host within one round of these calls, not host after host
-    (under load one `ip netns exec` takes 0.1-1 s; a heal done host by host left the sim hearing a robot
-    seconds before the robot's last rule went)"""
+    """runs [(name, argv, stdin text or None)] all at once; returns {name: error} of those that failed"""
     running = []
-    for host, argv, text in jobs:
+    for name, argv, text in jobs:
         p = subprocess.Popen(argv, stdin=subprocess.PIPE if text is not None else subprocess.DEVNULL,
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         if text is not None:
             p.stdin.write(text)
             p.stdin.close()
-        running.append((host, p))
+        running.append((name, p))
     errors = {}
-    for host, p in running:
+    for name, p in running:
         out, err = p.stdout.read(), p.stderr.read()  # a few lines at most: no pipe fills up
         p.wait()
         if p.returncode != 0:
-            errors[host] = (err or out).strip()
+            errors[name] = (err or out).strip()
     return errors
 
 
-def fault_chain(comment):
-    return comment  # "fault-<id>": each fault has its own base chain, so healing it is one delete
+def ports(net, hosts):
+    """the bridge ports (hub-side veths) of hosts, as an nft set"""
+    return "{ " + ", ".join(f'"{net["hosts"][h]["hub_if"]}"' for h in hosts) + " }"
 
 
-def nft_rules(net, rules, comment):
-    """adds rules {host: [rule, ...]} in a chain of their own (named after the fault) on the hosts' input
-    hook, one nft transaction per host, all hosts at once; returns the hosts that got rules"""
-    chain = fault_chain(comment)
+def hub_nft(net, script, what):
+    p = subprocess.run(["ip", "netns", "exec", net["hub"], "nft", "-f", "-"], input=script, capture_output=True,
+                       text=True)
+    if p.returncode != 0:
+        raise UserError(f"nft refused {what}: {(p.stderr or p.stdout).strip()}", 1)
+
+
+def bridge_rules(net, rules, comment):
+    """puts rules (nft rule text matching bridge ports: iifname = where a datagram comes from, oifname =
+    where it goes) in a chain of their own (named after the fault) on the hub bridge's forward hook, in
+    one transaction: the fault starts for every host at once. Only IPv4 is matched (ARP passes: after
+    a heal, addresses are still resolved and DDS resumes at once)"""
+    script = f"add chain bridge {TABLE} {comment} {{ type filter hook forward priority 0; }}\n"
+    script += "".join(f'add rule bridge {TABLE} {comment} meta protocol ip {r} comment "{comment}"\n'
+                      for r in rules)
+    hub_nft(net, script, f"fault {comment}")
+
+
+def remove_rules(net, comment):
+    """one fault's chain gone: it ends for every host at once (a chain already gone is not an error)"""
+    p = subprocess.run(["ip", "netns", "exec", net["hub"], "nft", "delete", "chain", "bridge", TABLE, comment],
+                       capture_output=True, text=True)
+    if p.returncode != 0 and "No such file or directory" not in p.stderr:
+        raise UserError(f"nft refused to remove {comment}: {p.stderr.strip()}", 1)
+
+
+def flush_rules(net, tbf_hosts=None):
+    """every fault's chain gone in one transaction (the table replaced by an empty one), then the tbf
+    qdiscs of `tbf_hosts` (every host's when None), all at once"""
+    hub_nft(net, f"delete table bridge {TABLE}\nadd table bridge {TABLE}\n", "the heal")
     jobs = []
-    for host, lines in rules.items():
-        if not lines:
+    for name in (net["hosts"] if tbf_hosts is None else tbf_hosts):
+        h = net["hosts"].get(name)
+        if h is None:
             continue
-        script = f"add chain inet {TABLE} {chain} {{ type filter hook input priority 0; }}\n"
-        script += "".join(f'add rule inet {TABLE} {chain} {r} comment "{comment}"\n' for r in lines)
-        jobs.append((host, ["ip", "netns", "exec", net["hosts"][host]["ns"], "nft", "-f", "-"], script))
-    errors = parallel(jobs)
-    if errors:
-        raise UserError("nft refused: " + "; ".join(f"{h}: {e}" for h, e in errors.items()), 1)
-    return [h for h, _, _ in jobs]
-
-
-def remove_rules(net, comment, hosts=None):
-    """deletes one fault's chain on its hosts (every host when not known), all at once"""
-    chain = fault_chain(comment)
-    jobs = [(h, ["ip", "netns", "exec", net["hosts"][h]["ns"], "nft", "delete", "chain", "inet", TABLE, chain], None)
-            for h in (hosts or net["hosts"]) if h in net["hosts"]]
-    errors = parallel(jobs)
-    bad = {h: e for h, e in errors.items() if "No such file or directory" not in e}
+        jobs.append((name, ["tc", "-n", h["ns"], "qdisc", "del", "dev", IFACE, "root"], None))
+        jobs.append((name + " (hub side)", ["tc", "-n", net["hub"], "qdisc", "del", "dev", h["hub_if"], "root"],
+                     None))
+    # a qdisc that was never set cannot be deleted ("handle of zero"): not an error
+    bad = {n: e for n, e in parallel(jobs).items() if "handle of zero" not in e and "No such file" not in e}
     if bad:
-        raise UserError("nft refused to remove a fault: " + "; ".join(f"{h}: {e}" for h, e in bad.items()), 1)
-
-
-def flush_rules(net):
-    """every fault's chain and every tbf gone, on every host at once (one nft transaction per host: the
-    table is replaced by an empty one)"""
-    jobs = []
-    script = f"delete table inet {TABLE}\nadd table inet {TABLE}\n"
-    for name, h in net["hosts"].items():
-        jobs.append((name, ["ip", "netns", "exec", h["ns"], "nft", "-f", "-"], script))
-        jobs.append((name + ":tc", ["tc", "-n", h["ns"], "qdisc", "del", "dev", IFACE, "root"], None))
-        jobs.append((name + ":tc-hub", ["tc", "-n", net["hub"], "qdisc", "del", "dev", h["hub_if"], "root"], None))
-    errors = parallel(jobs)
-    # a qdisc that was never set cannot be deleted: not an error
-    bad = {h: e for h, e in errors.items() if ":tc" not in h}
-    if bad:
-        raise UserError("nft refused to remove the faults: " + "; ".join(f"{h}: {e}" for h, e in bad.items()), 1)
+        raise UserError("tc refused to remove a bandwidth limit: " + "; ".join(f"{n}: {e}" for n, e in bad.items()), 1)
 
 
 def tbf(net, host, rate, direction):

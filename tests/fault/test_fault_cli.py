@@ -4,6 +4,7 @@ kill / pause / restart, sim pause / restart, monitor kill, heal; after each, its
 truth record; every fault in faults.jsonl; down removes every namespace. Exit 77 where the kernel refuses
 a namespace (naming what it refused)."""
 
+import json
 import os
 import subprocess
 import sys
@@ -160,18 +161,86 @@ class Faults(unittest.TestCase):
         for rid in (1, 2, 3):
             self.check(inv.check_drives_after_restart(rec, ev, rid))
 
-    def test_7_monitor_kill_then_heal(self):
+    def metrics(self):
+        try:
+            with open(os.path.join(self.run_dir, "metrics.json")) as f:
+                return json.load(f)
+        except (OSError, ValueError):
+            return None
+
+    def test_5m_monitor_crash(self):
+        # kill -9 the monitor: what it wrote (its partial metrics.json and report.md) stays whole; the
+        # truth record (its own recorder) goes on. Before the sim restart: the monitor counts a restarted
+        # sim's frames only once their numbers pass the old sim's (a monitor bug, open)
+        path = os.path.join(self.run_dir, "metrics.json")
+        deadline = time.time() + 10
+        while self.metrics() is None and time.time() < deadline:
+            time.sleep(0.2)
+        before = self.metrics()
+        self.assertIsNotNone(before, "the monitor wrote a partial metrics.json")
         rc, out = self.cli("fault", "monitor", "kill")
         self.assertEqual(rc, 0, out)
-        time.sleep(0.5)
+        ev = self.last_event("monitor_kill")
+        time.sleep(1.0)
         rc, out = self.cli("status")
         self.assertRegex(out, r"monitor +- +\d+ dead")
+        self.check(inv.check_monitor_crash(before, self.metrics(), ev["wall"], os.path.getmtime(path)))
+        with open(os.path.join(self.run_dir, "report.md")) as f:
+            self.assertIn("partial", f.read().lower())
+        after = inv.frames_between(self.record(), ev["truth_offset"])
+        self.assertGreater(len(after), 5, "the truth record goes on without the monitor")
+
+    def test_7_heal_and_the_fault_log(self):
         rc, out = self.cli("fault", "heal")
         self.assertEqual(rc, 0, out)
         kinds = {f["fault"] for f in faults_lines(self.run_dir)}
         for k in ("loss", "partition", "bandwidth", "robot_kill", "robot_restart", "robot_pause", "sim_pause",
                   "sim_resume", "sim_restart", "monitor_kill", "network", "all"):
             self.assertIn(k, kinds)
+
+    def rows_after(self, event, rid):
+        return [fr["robots"][str(rid)] for fr in inv.frames_between(self.record(), event["truth_offset"])
+                if str(rid) in fr["robots"]]
+
+    def test_8_sensor_latency_and_frame_drops(self):
+        # refused before anything changes
+        for args in (["latency", "--ms", "-5"], ["latency", "--ms", "20000"], ["drop-frames", "--pct", "150"],
+                     ["drop-frames", "--pct", "nan"], ["latency", "--ms", "100", "--robot", "99"]):
+            rc, out = self.cli("fault", *args)
+            self.assertEqual(rc, 2, out)
+        robot1_log = next(p["log"] for p in reversed(self.cli.procs()["processes"]) if p["name"] == "robot-1")
+        log_off = os.path.getsize(robot1_log)
+        # the sim sends robot 1's frames 400 ms late: older than the robot's 0.25 s limit, it says so
+        rc, out = self.cli("fault", "latency", "--ms", "400", "--robot", "1")
+        self.assertEqual(rc, 0, out)
+        self.assertIn("the sim applies: latency 1:400 ms", out)
+        lat = self.last_event("sensor_latency")
+        rc, out = self.cli("fault", "drop-frames", "--pct", "50", "--robot", "2")
+        self.assertEqual(rc, 0, out)
+        self.assertIn("drop 2:50 %", out)
+        drop = self.last_event("sensor_drop")
+        time.sleep(4)
+        r1 = self.rows_after(lat, 1)
+        self.assertTrue(r1 and all(r[11] == 400 for r in r1), "the truth shows 400 ms on robot 1")
+        with open(robot1_log, errors="replace") as f:
+            f.seek(log_off)
+            self.assertIn("s behind the newest sim time heard", f.read(), "robot 1 noticed its stale frames")
+        r2 = self.rows_after(drop, 2)
+        share = (r2[-1][10] - r2[0][10]) / (len(r2) - 1)
+        print(f"  drop-frames 50 %: the sim withheld {share:.2f} of robot 2's frames over {len(r2)} frames",
+              flush=True)
+        self.assertTrue(0.3 < share < 0.7, share)
+        rc, out = self.cli("fault", "heal")
+        self.assertEqual(rc, 0, out)
+        self.assertIn("sensor faults removed (sim: none)", out)
+        heal = self.last_event("sensor")
+        time.sleep(2)
+        r1, r2 = self.rows_after(heal, 1), self.rows_after(heal, 2)
+        self.assertTrue(all(r[11] == 0 for r in r1[2:]), "no latency after the heal")
+        self.assertEqual(r2[-1][10], r2[2][10], "no frame withheld after the heal")
+        self.check(inv.check_answers_after(self.record(), heal, 1))
+        with open(os.path.join(self.run_dir, "sensor_faults.txt")) as f:
+            self.assertNotIn("latency_ms", f.read())
 
 
 if __name__ == "__main__":

@@ -202,6 +202,25 @@ class Cut(unittest.TestCase):
         self.assertIn("1 later", r["detail"])
 
 
+class MonitorCrash(unittest.TestCase):
+    def test_nothing_lost(self):
+        before = {"frames": 100, "sim_time_s": {"first_s": 0, "last_s": 6.4}, "claims": {"received": 30},
+                  "collisions": {"total": 0}, "events": {"total": 3}}
+        after = dict(before, frames=160, sim_time_s={"first_s": 0, "last_s": 10.2})
+        self.assertTrue(inv.check_monitor_crash(before, after, 1000.0, 998.5)["ok"])
+
+    def test_a_torn_or_shrunk_record_fails(self):
+        before = {"frames": 100, "sim_time_s": {"last_s": 6.4}, "claims": {"received": 30}}
+        self.assertFalse(inv.check_monitor_crash(before, None, 1000.0, 999.0)["ok"])
+        r = inv.check_monitor_crash(before, dict(before, frames=90), 1000.0, 999.0)
+        self.assertFalse(r["ok"])
+        self.assertIn("frames 100 -> 90", r["detail"])
+
+    def test_a_stale_record_fails(self):
+        m = {"frames": 100, "sim_time_s": {"last_s": 6.4}}
+        self.assertFalse(inv.check_monitor_crash(m, m, 1000.0, 980.0)["ok"])
+
+
 class Table(unittest.TestCase):
     def test_fail_is_bold(self):
         rows = [{"n": 1, "t": 3.0, "fault": "partition", "targets": [1],
