@@ -44,7 +44,13 @@ def fault_id(run):
         return 0
 
 
-UDP_SHARE = "meta l4proto udp numgen random mod 100 < {pc} drop"
+def share_rules(match, pc, seed):
+    """rules dropping `pc` % of the UDP datagrams `match` selects, whole datagrams: the bridge sees IP
+    fragments (a 64 KB camera frame is ~45 of them), so the fragments of one datagram share one verdict,
+    a hash of its source, IP id and output port; an unfragmented datagram (IP id 0 under DF) is drawn
+    at random"""
+    return [f"{match} ip id 0 meta l4proto udp numgen random mod 100 < {pc} drop",
+            f"{match} ip id != 0 meta l4proto udp jhash ip saddr . ip id . meta oif mod 100 seed {seed:#x} < {pc} drop"]
 
 
 def loss(run, procs, robots, percent, direction):
@@ -54,15 +60,15 @@ def loss(run, procs, robots, percent, direction):
     pc = check_percent(percent)
     fid = fault_id(run)
     group = netns.ports(net, [f"r{r}" for r in robots])
-    drop = UDP_SHARE.format(pc=pc)
+    seed = int.from_bytes(os.urandom(4), "little")
     rules = []
     if direction in ("in", "both"):
-        rules.append(f"oifname {group} {drop}")
+        rules += share_rules(f"oifname {group}", pc, seed)
     if direction == "out":
-        rules.append(f"iifname {group} {drop}")
+        rules += share_rules(f"iifname {group}", pc, seed)
     if direction == "both":
         # what the group sends to the others (what it sends to itself is dropped once, on its way in)
-        rules.append(f"iifname {group} oifname != {group} {drop}")
+        rules += share_rules(f"iifname {group} oifname != {group}", pc, seed ^ 0x9E3779B9)
     netns.bridge_rules(net, rules, f"fault-{fid}")
     rec = {"id": fid, "t": sim_time_now(run), "fault": "loss", "action": "inject", "robots": robots,
            "percent": pc, "direction": direction}

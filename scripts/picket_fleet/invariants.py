@@ -247,20 +247,34 @@ def check_drives_after_restart(record, restart, rid, within_s=ANSWER_WITHIN_S):
             "detail": f"drove {dt:.2f} s after the new sim's first frame" if dt is not None else "never drove" + seen}
 
 
-def check_followed_again(record, kill_off, rid, within_s=ANSWER_WITHIN_S):
-    """the intruder the killed robot followed is claimed by another robot within `within_s`"""
+SEARCH_WITHIN_S = 25.0  # a target no teammate saw: found by search (docs/decisions/policy.md, the kill test)
+BACKUP_LOOKBACK_S = 2.0  # a teammate that saw the target this long before the kill is its backup follower
+
+
+def check_followed_again(record, kill_off, rid, within_s=ANSWER_WITHIN_S, search_s=SEARCH_WITHIN_S):
+    """the intruder the killed robot followed is claimed by another robot within `within_s` where a
+    teammate had it in view in the 2 s before the kill (a backup follower: the policy's 2 s takeover),
+    else within `search_s` (nobody saw it: it has to be searched for). Claim lines without 'sees' (older
+    records) always get `within_s`."""
     before = [r for o, r in record if "claim" in r and o < kill_off and r["claim"] == rid]
     target = before[-1]["target"] if before else ""
     if not target:
         return {"check": "intruder followed again", "robot": rid, "ok": None,
                 "detail": "the robot followed nothing when killed"}
     t_kill = before[-1]["t"]
+    recent = [r for o, r in record if "claim" in r and o < kill_off and r["claim"] != rid and
+              t_kill - BACKUP_LOOKBACK_S <= r["t"] <= t_kill]
+    backup = sorted({r["claim"] for r in recent if target in r.get("sees", [target]) or r["target"] == target})
+    bound = within_s if backup or not recent else search_s
+    why = (f"teammates {backup} saw it before the kill" if backup else
+           "no teammate saw it in the 2 s before the kill: found by search" if recent else "no teammate claims")
     for c in claims_between(record, kill_off):
         if c["claim"] != rid and c["target"] == target and c["t"] >= t_kill:
             dt = c["t"] - t_kill
-            return {"check": "intruder followed again", "robot": rid, "ok": dt <= within_s,
-                    "detail": f"{target} claimed by robot {c['claim']} {dt:.2f} s after"}
-    return {"check": "intruder followed again", "robot": rid, "ok": False, "detail": f"{target} never claimed again"}
+            return {"check": "intruder followed again", "robot": rid, "ok": dt <= bound,
+                    "detail": f"{target} claimed by robot {c['claim']} {dt:.2f} s after (at most {bound:g} s: {why})"}
+    return {"check": "intruder followed again", "robot": rid, "ok": False,
+            "detail": f"{target} never claimed again ({why})"}
 
 
 MONITOR_TAIL_S = 8.0  # the monitor writes its partial record every 5 s of sim time, at most every 2 s wall

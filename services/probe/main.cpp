@@ -162,10 +162,16 @@ int read_truth(double seconds, const std::string& out_path, picket::wire::Shutdo
     auto cs = claims.take(256);
     for (std::size_t i = 0; i < cs.size() && out.is_open(); ++i) {
       if (!cs.info(i).valid_data) continue;
+      json sees = json::array();  // the intruders in its view (a teammate able to take a target over)
+      for (std::uint32_t k = 0; k < cs[i].sightings._length; ++k) {
+        const char* name = cs[i].sightings._buffer[k].intruder;
+        sees.push_back(name != nullptr ? name : "");
+      }
       out << json{{"claim", cs[i].robot_id},
                   {"t", static_cast<double>(cs[i].sim_time_ns) * 1e-9},
                   {"target", cs[i].target},
-                  {"mode", picket::wire::claim_mode_name(cs[i].mode)}}
+                  {"mode", picket::wire::claim_mode_name(cs[i].mode)},
+                  {"sees", sees}}
                  .dump()
           << '\n';
     }

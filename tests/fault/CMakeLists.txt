@@ -14,17 +14,11 @@ add_test(NAME fault_netns_loss_partition_heal
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fault_netns ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(fault_netns_loss_partition_heal PROPERTIES
   LABELS fault RUN_SERIAL TRUE TIMEOUT 120 SKIP_RETURN_CODE 77)
-# picket fault on a fleet in namespaces: every fault of the list, its invariant, heal; then a nemesis run
-foreach(t test_fault_cli test_nemesis)
+# picket fault on a fleet in namespaces: every fault of the list, its invariant, heal; a nemesis run; 30 %
+# loss on every link against the lossless run (coverage, collisions)
+foreach(t test_fault_cli test_nemesis test_loss_coverage)
   add_test(NAME fault_${t} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py)
   set_tests_properties(fault_${t} PROPERTIES LABELS fault RUN_SERIAL TRUE TIMEOUT 600 SKIP_RETURN_CODE 77
     ENVIRONMENT "PICKET_BUILD_DIR=${PROJECT_BINARY_DIR};CYCLONEDDS_URI=file://${PICKET_DDS_CONFIG}")
 endforeach()
-# Known failures, disabled so that ctest lists them as "Not Run (Disabled)" instead of hiding them: a one-way
-# "out" partition of a robot 3 s after another robot's heal still lets ~20 answers through, and some heals
-# take 2.2-6 s (> the 2 s invariant) to answer again. Both are open in issue 12's note; enable them with
-# -DPICKET_FAULT_KNOWN_FAILURES=ON.
-option(PICKET_FAULT_KNOWN_FAILURES "run the fault tests that fail on this machine today" OFF)
-if(NOT PICKET_FAULT_KNOWN_FAILURES)
-  set_tests_properties(fault_test_fault_cli fault_test_nemesis PROPERTIES DISABLED TRUE)
-endif()
+set_tests_properties(fault_test_loss_coverage PROPERTIES TIMEOUT 300)

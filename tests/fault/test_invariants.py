@@ -124,6 +124,27 @@ class FollowedAgain(unittest.TestCase):
         text, rec = record(lines)
         self.assertFalse(inv.check_followed_again(rec, offset_of(text, 1), 1)["ok"])
 
+    def test_a_teammate_that_saw_it_has_two_seconds(self):
+        lines = [{"claim": 2, "t": 4.5, "target": "", "mode": "search", "sees": ["blue"]},
+                 {"claim": 1, "t": 5.0, "target": "blue", "mode": "pursue", "sees": ["blue"]},
+                 {"claim": 2, "t": 8.0, "target": "blue", "mode": "pursue", "sees": ["blue"]}]
+        text, rec = record(lines)
+        r = inv.check_followed_again(rec, offset_of(text, 2), 1)
+        self.assertFalse(r["ok"], r["detail"])
+        self.assertIn("teammates [2] saw it", r["detail"])
+
+    def test_a_target_nobody_saw_is_searched_for(self):
+        lines = [{"claim": 2, "t": 4.5, "target": "", "mode": "search", "sees": []},
+                 {"claim": 1, "t": 5.0, "target": "blue", "mode": "pursue", "sees": ["blue"]},
+                 {"claim": 2, "t": 9.95, "target": "blue", "mode": "pursue", "sees": ["blue"]}]
+        text, rec = record(lines)
+        r = inv.check_followed_again(rec, offset_of(text, 2), 1)
+        self.assertTrue(r["ok"], r["detail"])
+        self.assertIn("found by search", r["detail"])
+        late = lines[:2] + [dict(lines[2], t=31.0)]
+        text, rec = record(late)
+        self.assertFalse(inv.check_followed_again(rec, offset_of(text, 2), 1)["ok"])
+
     def test_following_nothing_is_not_applicable(self):
         text, rec = record([{"claim": 1, "t": 5.0, "target": "", "mode": "search"}])
         self.assertIsNone(inv.check_followed_again(rec, offset_of(text, 1), 1)["ok"])
