@@ -1,5 +1,6 @@
-"""faults on a running fleet: network faults between its namespaces (nft on the receiving side's input
-hook, tc tbf), process faults by signal; each one logged with its wall and sim time in faults.jsonl"""
+"""faults on a running fleet: network faults between its namespaces (nft on the hub's bridge, tc tbf),
+process faults by signal, sensor faults by the sim (its --fault-file); each one logged with its wall and
+sim time in faults.jsonl"""
 
 import json
 import os
@@ -9,7 +10,8 @@ import time
 
 from . import fleet, netns
 from .health import log_size, sim_time_now, wait_healthy
-from .runs import LIVE, ROOT, BIN, UserError, current_run, failure_reason, live_records, load_procs, log_event, newest, send, state_of
+from .runs import (LIVE, ROOT, BIN, UserError, current_run, failure_reason, live_records, load_procs, log_event,
+                   newest, send, state_of)
 
 
 def need_net(procs):
