@@ -6,8 +6,8 @@ import time
 
 from . import netns
 from .health import log_size, sim_time_now, wait_healthy
-from .runs import (BIN, LIVE, UserError, binary, live_records, log_event, newest, save_procs, send, start_process,
-                   state_of, stop, wait_gone)
+from .runs import (BIN, LIVE, UserError, binary, live_records, log_event, newest, save_procs, start_process,
+                   state_of, stop)
 
 HEALTH_TIMEOUT_S = float(os.environ.get("PICKET_HEALTH_TIMEOUT", "45"))
 
@@ -74,13 +74,10 @@ def restart_sim(run, procs, reason):
     start poses, sim time from 0); the monitor sees a new segment; returns a health failure or None"""
     old = newest(procs, "sim")
     if old is not None and state_of(old) in LIVE:
-        # SIGKILL, not TERM: a sim stopping on TERM tells the fleet "sim stopping", and the monitor ends
-        # its run on that; the fleet goes on, so the old sim just vanishes (as a crashed one would)
-        send(old, signal.SIGCONT)
-        send(old, signal.SIGKILL)
-        left = wait_gone([old], 3.0)
-        if left:
-            raise UserError(f"the old simulator (pid {old['pid']}) did not exit on SIGKILL", 1)
+        # TERM: the sim says "sim stopping" (the monitor ends its run on that: an open monitor issue).
+        # SIGKILL instead kept the monitor going, but once left a robot answering the new sim's first
+        # frame only, for 75 s (nemesis seed 7; docs/decisions/cli.md)
+        stop([old], grace_s=3.0)
     segment = sum(1 for p in procs["processes"] if p["kind"] == "sim")
     log_event(run, {"t": sim_time_now(run), "fault": "sim_restart", "action": "inject", "segment": segment,
                     "reason": reason})
