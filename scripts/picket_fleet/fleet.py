@@ -107,6 +107,9 @@ def restart_sim(run, procs, reason):
     start poses, sim time from 0); the monitor sees a new segment; returns a health failure or None"""
     old = newest(procs, "sim")
     if old is not None and state_of(old) in LIVE:
+        # TERM: the sim says "sim stopping" (the monitor ends its run on that: an open monitor issue).
+        # SIGKILL instead kept the monitor going, but once left a robot answering the new sim's first
+        # frame only, for 75 s (nemesis seed 7; docs/decisions/cli.md)
         stop([old], grace_s=3.0)
     segment = sum(1 for p in procs["processes"] if p["kind"] == "sim")
     log_event(run, {"t": sim_time_now(run), "fault": "sim_restart", "action": "inject", "segment": segment,

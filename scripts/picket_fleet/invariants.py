@@ -2,7 +2,8 @@
 verdicts out; no processes, no DDS)
 
 A frame is a truth.jsonl line: {"t", "frame", "robots": {id: [x, y, yaw, speed, online, answered,
-watchdog_stopped, session]}, ...}; a claim line is {"claim": id, "t", "target", "mode"}. Windows are
+watchdog_stopped, session, left, right, frames_dropped, injected_latency_ms, last_answered_frame]}, ...}
+(older records end after session or after the wheels); a claim line is {"claim": id, "t", "target", "mode"}. Windows are
 the faults.jsonl records of the events (their unix time against the sim's own wall clock in each frame,
 with the byte offset where the record stood as a bound), or plain byte offsets; a sim restart (its
 clocks start at 0 again) never confuses before and after."""
@@ -154,6 +155,41 @@ def check_no_drive(record, start, end, rid, watchdog_s):
     return {"check": "no drive without brain", "robot": rid, "ok": driven <= limit, "detail": detail}
 
 
+IN_FLIGHT_S = 0.2  # answers that passed the sim's input before the cut, still counted just after it
+
+
+def check_cut(record, start, end, rid, in_flight_s=IN_FLIGHT_S):
+    """a partitioned robot's answers do not reach the sim: between the cut (every rule in place) and the
+    heal (before the first rule goes), the sim accepts no answer to a frame it published after the cut,
+    and none at all later than `in_flight_s` after it (those sent before the cut may still be in the
+    sim's socket or reader when the rules go in; nothing sent after can be)"""
+    frames = window(record, start, end)
+    rows = [(fr, fr["robots"][str(rid)]) for fr in frames if str(rid) in fr["robots"]]
+    if len(rows) < 2:
+        return {"check": "answers cut", "robot": rid, "ok": None, "detail": "no frames in the window"}
+    t0 = rows[0][0]["t"]
+    first_frame = rows[0][0]["frame"]
+    in_flight = late = post_cut = 0
+    prev = rows[0][1][5]
+    for fr, row in rows[1:]:
+        if fr["t"] < t0:  # a sim restart inside the window: a new world
+            break
+        grew = row[5] - prev
+        prev = row[5]
+        if grew <= 0:
+            continue
+        if len(row) > 12 and row[12] is not None and row[12] >= first_frame:
+            post_cut += grew
+        elif fr["t"] - t0 <= in_flight_s:
+            in_flight += grew
+        else:
+            late += grew
+    span = rows[-1][0]["t"] - t0
+    detail = (f"over {span:.2f} s: {in_flight} answers counted within {in_flight_s:g} s of the cut (sent before "
+              f"it), {late} later, {post_cut} to frames published after it")
+    return {"check": "answers cut", "robot": rid, "ok": late == 0 and post_cut == 0, "detail": detail}
+
+
 def first_answer_after(frames, rid):
     """sim seconds from the first frame to the first frame in which the robot's answered count grew"""
     prev = None
@@ -211,20 +247,68 @@ def check_drives_after_restart(record, restart, rid, within_s=ANSWER_WITHIN_S):
             "detail": f"drove {dt:.2f} s after the new sim's first frame" if dt is not None else "never drove" + seen}
 
 
-def check_followed_again(record, kill_off, rid, within_s=ANSWER_WITHIN_S):
-    """the intruder the killed robot followed is claimed by another robot within `within_s`"""
+SEARCH_WITHIN_S = 25.0  # a target no teammate saw: found by search (docs/decisions/policy.md, the kill test)
+BACKUP_LOOKBACK_S = 2.0  # a teammate that saw the target this long before the kill is its backup follower
+
+
+def check_followed_again(record, kill_off, rid, within_s=ANSWER_WITHIN_S, search_s=SEARCH_WITHIN_S):
+    """the intruder the killed robot followed is claimed by another robot within `within_s` where a
+    teammate had it in view in the 2 s before the kill (a backup follower: the policy's 2 s takeover),
+    else within `search_s` (nobody saw it: it has to be searched for). Claim lines without 'sees' (older
+    records) always get `within_s`."""
     before = [r for o, r in record if "claim" in r and o < kill_off and r["claim"] == rid]
     target = before[-1]["target"] if before else ""
     if not target:
         return {"check": "intruder followed again", "robot": rid, "ok": None,
                 "detail": "the robot followed nothing when killed"}
     t_kill = before[-1]["t"]
+    recent = [r for o, r in record if "claim" in r and o < kill_off and r["claim"] != rid and
+              t_kill - BACKUP_LOOKBACK_S <= r["t"] <= t_kill]
+    backup = sorted({r["claim"] for r in recent if target in r.get("sees", [target]) or r["target"] == target})
+    bound = within_s if backup or not recent else search_s
+    why = (f"teammates {backup} saw it before the kill" if backup else
+           "no teammate saw it in the 2 s before the kill: found by search" if recent else "no teammate claims")
     for c in claims_between(record, kill_off):
         if c["claim"] != rid and c["target"] == target and c["t"] >= t_kill:
             dt = c["t"] - t_kill
-            return {"check": "intruder followed again", "robot": rid, "ok": dt <= within_s,
-                    "detail": f"{target} claimed by robot {c['claim']} {dt:.2f} s after"}
-    return {"check": "intruder followed again", "robot": rid, "ok": False, "detail": f"{target} never claimed again"}
+            return {"check": "intruder followed again", "robot": rid, "ok": dt <= bound,
+                    "detail": f"{target} claimed by robot {c['claim']} {dt:.2f} s after (at most {bound:g} s: {why})"}
+    return {"check": "intruder followed again", "robot": rid, "ok": False,
+            "detail": f"{target} never claimed again ({why})"}
+
+
+MONITOR_TAIL_S = 8.0  # the monitor writes its partial record every 5 s of sim time, at most every 2 s wall
+
+
+def check_monitor_crash(before, after, kill_wall, written_wall, tail_s=MONITOR_TAIL_S):
+    """nothing the monitor recorded before a kill -9 is lost: its metrics.json read after the kill parses
+    and holds at least what the one read just before it held (frames, sim time, claims, collisions), and
+    it was written within `tail_s` before the kill (what it had not written yet is all that is lost).
+    before / after: the parsed files (after None when it does not parse); written_wall: its mtime"""
+    if before is None:
+        return {"check": "monitor crash loses nothing recorded", "robot": "-", "ok": None,
+                "detail": "the monitor had recorded nothing before the kill"}
+    if after is None:
+        return {"check": "monitor crash loses nothing recorded", "robot": "-", "ok": False,
+                "detail": "metrics.json does not parse after the kill"}
+
+    def value(m, key):
+        """metrics.json's counts: frames, sim_time_s.last_s, claims.received, collisions.total, events.total"""
+        v = m.get(key, 0)
+        if isinstance(v, dict):
+            v = v.get({"sim_time_s": "last_s", "claims": "received"}.get(key, "total"), 0)
+        return v if isinstance(v, (int, float)) else 0
+
+    keys = ("frames", "sim_time_s", "claims", "collisions", "events")
+    lost = [f"{k} {value(before, k)} -> {value(after, k)}" for k in keys if value(after, k) < value(before, k)]
+    age = kill_wall - written_wall
+    ok = not lost and age <= tail_s
+    detail = (f"metrics.json after the kill: {value(after, 'frames')} frames, {value(after, 'sim_time_s'):.1f} s sim, "
+              f"{value(after, 'claims')} claims (just before it: {value(before, 'frames')} frames), written "
+              f"{age:.1f} s before the kill (at most {tail_s:g})")
+    if lost:
+        detail += "; lost: " + ", ".join(lost)
+    return {"check": "monitor crash loses nothing recorded", "robot": "-", "ok": ok, "detail": detail}
 
 
 def verdict_table(rows):

@@ -91,7 +91,8 @@ int check_policy(const std::string& name, const std::string& config_path) {
 
 // one frame of truth as one compact JSON line: t, frame, wall (the sim's wall clock), rx (unix time it
 // arrived here), robots {id: [x, y, yaw, speed, online, answered, watchdog_stopped, session, left wheel,
-// right wheel (applied, rad/s)]},
+// right wheel (applied, rad/s), frames the sim withheld (injected drops), injected latency (ms), the
+// newest frame it answered]},
 // intruders {name: [x, y]}, contacts [[a, b]]
 json frame_line(const picket_msg_WorldTruth& w) {
   json robots = json::object();
@@ -105,7 +106,7 @@ json frame_line(const picket_msg_WorldTruth& w) {
   for (std::uint32_t i = 0; i < w.robots._length; ++i) {
     const picket_msg_RobotTruth& r = w.robots._buffer[i];
     json row = {nullptr, nullptr, nullptr, nullptr, r.online, r.frames_answered, r.watchdog_stopped, r.session,
-                r.left_rad_s, r.right_rad_s};
+                r.left_rad_s, r.right_rad_s, r.frames_dropped, r.injected_latency_ms, r.last_answered_frame};
     if (auto b = bodies.find(r.robot_id); b != bodies.end()) {
       const picket_msg_BodyTruth& body = *b->second;
       row[0] = body.x_m;
@@ -161,10 +162,16 @@ int read_truth(double seconds, const std::string& out_path, picket::wire::Shutdo
     auto cs = claims.take(256);
     for (std::size_t i = 0; i < cs.size() && out.is_open(); ++i) {
       if (!cs.info(i).valid_data) continue;
+      json sees = json::array();  // the intruders in its view (a teammate able to take a target over)
+      for (std::uint32_t k = 0; k < cs[i].sightings._length; ++k) {
+        const char* name = cs[i].sightings._buffer[k].intruder;
+        sees.push_back(name != nullptr ? name : "");
+      }
       out << json{{"claim", cs[i].robot_id},
                   {"t", static_cast<double>(cs[i].sim_time_ns) * 1e-9},
                   {"target", cs[i].target},
-                  {"mode", picket::wire::claim_mode_name(cs[i].mode)}}
+                  {"mode", picket::wire::claim_mode_name(cs[i].mode)},
+                  {"sees", sees}}
                  .dump()
           << '\n';
     }

@@ -124,6 +124,27 @@ class FollowedAgain(unittest.TestCase):
         text, rec = record(lines)
         self.assertFalse(inv.check_followed_again(rec, offset_of(text, 1), 1)["ok"])
 
+    def test_a_teammate_that_saw_it_has_two_seconds(self):
+        lines = [{"claim": 2, "t": 4.5, "target": "", "mode": "search", "sees": ["blue"]},
+                 {"claim": 1, "t": 5.0, "target": "blue", "mode": "pursue", "sees": ["blue"]},
+                 {"claim": 2, "t": 8.0, "target": "blue", "mode": "pursue", "sees": ["blue"]}]
+        text, rec = record(lines)
+        r = inv.check_followed_again(rec, offset_of(text, 2), 1)
+        self.assertFalse(r["ok"], r["detail"])
+        self.assertIn("teammates [2] saw it", r["detail"])
+
+    def test_a_target_nobody_saw_is_searched_for(self):
+        lines = [{"claim": 2, "t": 4.5, "target": "", "mode": "search", "sees": []},
+                 {"claim": 1, "t": 5.0, "target": "blue", "mode": "pursue", "sees": ["blue"]},
+                 {"claim": 2, "t": 9.95, "target": "blue", "mode": "pursue", "sees": ["blue"]}]
+        text, rec = record(lines)
+        r = inv.check_followed_again(rec, offset_of(text, 2), 1)
+        self.assertTrue(r["ok"], r["detail"])
+        self.assertIn("found by search", r["detail"])
+        late = lines[:2] + [dict(lines[2], t=31.0)]
+        text, rec = record(late)
+        self.assertFalse(inv.check_followed_again(rec, offset_of(text, 2), 1)["ok"])
+
     def test_following_nothing_is_not_applicable(self):
         text, rec = record([{"claim": 1, "t": 5.0, "target": "", "mode": "search"}])
         self.assertIsNone(inv.check_followed_again(rec, offset_of(text, 1), 1)["ok"])
@@ -162,6 +183,63 @@ class Window(unittest.TestCase):
         got = inv.window(rec, {"wall": 1004.0, "truth_offset": offset_of(text, 10)})
         self.assertEqual(len(got), 10)
         self.assertEqual(got[0]["rx"], 1005)
+
+
+def cut_frame(i, answered, last_frame):
+    """frame i (16 Hz) of robot 1 with its answered count and the newest frame it answered"""
+    fr = frame(0.0625 * i, {1: (0, 0, 0.0, True, answered)})
+    fr["frame"] = i
+    fr["robots"]["1"] += [0.0, 0.0, 0, 0.0, last_frame]
+    return fr
+
+
+class Cut(unittest.TestCase):
+    def test_answers_in_flight_at_the_cut_pass(self):
+        # cut at frame 8: two answers (to frames 7 and 8... sent before the cut) counted in the next 0.125 s
+        lines = [cut_frame(i, i, i - 1) for i in range(8)]
+        lines += [cut_frame(8, 8, 7), cut_frame(9, 9, 7), cut_frame(10, 9, 7)]
+        lines += [cut_frame(i, 9, 7) for i in range(11, 40)]
+        text, rec = record(lines)
+        r = inv.check_cut(rec, offset_of(text, 8), None, 1)
+        self.assertTrue(r["ok"], r["detail"])
+        self.assertIn("1 answers counted within", r["detail"])
+
+    def test_an_answer_to_a_frame_after_the_cut_fails(self):
+        lines = [cut_frame(i, i, i - 1) for i in range(8)]
+        lines += [cut_frame(8, 8, 7), cut_frame(9, 9, 8)]  # frame 8 was published after the cut
+        lines += [cut_frame(i, 9, 8) for i in range(10, 40)]
+        text, rec = record(lines)
+        r = inv.check_cut(rec, offset_of(text, 8), None, 1)
+        self.assertFalse(r["ok"], r["detail"])
+        self.assertIn("1 to frames published after it", r["detail"])
+
+    def test_a_late_answer_fails(self):
+        # an answer to an old frame counted 1 s after the cut: held somewhere the cut should have stopped
+        lines = [cut_frame(i, i, i - 1) for i in range(8)]
+        lines += [cut_frame(i, 8, 7) for i in range(8, 24)] + [cut_frame(24, 9, 7)]
+        text, rec = record(lines)
+        r = inv.check_cut(rec, offset_of(text, 8), None, 1)
+        self.assertFalse(r["ok"], r["detail"])
+        self.assertIn("1 later", r["detail"])
+
+
+class MonitorCrash(unittest.TestCase):
+    def test_nothing_lost(self):
+        before = {"frames": 100, "sim_time_s": {"first_s": 0, "last_s": 6.4}, "claims": {"received": 30},
+                  "collisions": {"total": 0}, "events": {"total": 3}}
+        after = dict(before, frames=160, sim_time_s={"first_s": 0, "last_s": 10.2})
+        self.assertTrue(inv.check_monitor_crash(before, after, 1000.0, 998.5)["ok"])
+
+    def test_a_torn_or_shrunk_record_fails(self):
+        before = {"frames": 100, "sim_time_s": {"last_s": 6.4}, "claims": {"received": 30}}
+        self.assertFalse(inv.check_monitor_crash(before, None, 1000.0, 999.0)["ok"])
+        r = inv.check_monitor_crash(before, dict(before, frames=90), 1000.0, 999.0)
+        self.assertFalse(r["ok"])
+        self.assertIn("frames 100 -> 90", r["detail"])
+
+    def test_a_stale_record_fails(self):
+        m = {"frames": 100, "sim_time_s": {"last_s": 6.4}}
+        self.assertFalse(inv.check_monitor_crash(m, m, 1000.0, 980.0)["ok"])
 
 
 class Table(unittest.TestCase):
