@@ -90,16 +90,14 @@ void ClaimIntake::drain_presence() {
       const auto sender = sender_of(presence_.handle(), writer);
       if (!sender) continue;
       bool owner_alive = false;
-      if (const auto w = owner_writer_.find(id); w != owner_writer_.end()) {
+      if (const auto w = ownership_.owner_writer(id)) {
         if (!have_alive) {
           alive = presence_.matched_publications();
           have_alive = true;
         }
-        owner_alive = std::find(alive.begin(), alive.end(), w->second) != alive.end();
+        owner_alive = std::find(alive.begin(), alive.end(), *w) != alive.end();
       }
-      if (ownership_.add_presence(id, *sender, owner_alive)) {
-        owner_writer_[id] = writer;
-      } else if (Clock::now() - last_log > kLogEvery) {
+      if (!ownership_.add_presence(id, *sender, owner_alive, writer) && Clock::now() - last_log > kLogEvery) {
         last_log = Clock::now();
         spdlog::warn("claims: a second participant announced live robot {}; its claims will not be credited", id);
       }

@@ -15,11 +15,14 @@
 #include <vector>
 
 #include "fleet.h"
-#include "picket/monitor/claim_ownership.hpp"
+#include "picket/common/claim_ownership.hpp"
 #include "picket/monitor/truth_frame.hpp"
 #include "picket/wire/participant.hpp"
 
 namespace picket::monitor {
+
+using common::ClaimOwnership;
+using common::ParticipantKey;
 
 class ClaimIntake {
  public:
@@ -56,7 +59,6 @@ class ClaimIntake {
   wire::Reader<picket_msg_RobotPresence> presence_;
   wire::Reader<picket_msg_Claim> claims_;
   ClaimOwnership ownership_;
-  std::map<std::uint32_t, dds_instance_handle_t> owner_writer_;  // robot -> its presence writer
   std::map<dds_instance_handle_t, ParticipantKey> senders_;      // writer -> participant, cached
   std::deque<Waiting> waiting_;  // claims from a robot whose presence has not arrived yet
 

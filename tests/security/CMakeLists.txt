@@ -33,3 +33,15 @@ if(TARGET picket-monitor AND TARGET picket-probe)
     LIBS picket_test_support nlohmann_json::nlohmann_json LABELS security SERIAL)
   add_dependencies(test_secure_cli picket-sim picket-robot picket-monitor picket-probe picket-secure-probe)
 endif()
+
+# teammates' claims credited by robots only from the participant owning that robot's presence: a second
+# participant forges claims for live robot 2, robot 1 itself and robot 7 nobody runs
+if(TARGET picket-sim AND TARGET picket-robot)
+  picket_add_test(NAME test_forged_claims SOURCES test_forged_claims.cpp ${PROJECT_SOURCE_DIR}/tests/integration/sim/sim_harness.cpp
+    LIBS picket_wire picket_test_support LABELS security SERIAL)
+  target_include_directories(test_forged_claims PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration/sim)
+  add_dependencies(test_forged_claims picket-sim picket-robot)
+endif()
+
+# the robots' own refusal counts as the monitor sums them (pure)
+picket_add_test(NAME test_robot_refusals SOURCES test_robot_refusals.cpp LIBS picket_metrics picket_report LABELS security)

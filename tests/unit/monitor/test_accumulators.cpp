@@ -4,11 +4,13 @@
 #include <cmath>
 
 #include "monitor_test_support.hpp"
-#include "picket/monitor/claim_ownership.hpp"
+#include "picket/common/claim_ownership.hpp"
 #include "picket/monitor/run_metrics.hpp"
 
 using namespace picket::monitor;
 using namespace picket::monitor::test;
+using picket::common::ClaimOwnership;
+using picket::common::ParticipantKey;
 
 namespace {
 

@@ -9,6 +9,12 @@ void ClaimCountMetric::add_claim(const ClaimSample& c) {
   if (s.any && s.last_seq == c.seq) return;  // the same claim twice (a re-sent history sample)
   s.any = true;
   s.last_seq = c.seq;
+  // counts grow within a session: the largest seen is the newest (claims may arrive out of order)
+  for (const auto& [reason, n] : c.robot_refused) {
+    if (n == 0) continue;
+    std::uint64_t& k = s.robot_refused[reason];
+    k = std::max(k, n);
+  }
   s.next_seq = std::max(s.next_seq, c.seq + 1);
   ++s.received;
 }
@@ -45,6 +51,30 @@ std::uint64_t ClaimCountMetric::refused_total() const {
   return n;
 }
 
+std::map<std::uint32_t, std::map<std::string, std::uint64_t>> ClaimCountMetric::refused_by_robots() const {
+  std::map<std::uint32_t, std::map<std::string, std::uint64_t>> out;
+  for (const auto& [id, sessions] : sessions_) {
+    for (const auto& [session, s] : sessions) {
+      for (const auto& [reason, n] : s.robot_refused) out[id][reason] += n;
+    }
+  }
+  return out;
+}
+
+std::map<std::string, std::uint64_t> ClaimCountMetric::refused_by_robots_by_reason() const {
+  std::map<std::string, std::uint64_t> out;
+  for (const auto& [id, reasons] : refused_by_robots()) {
+    for (const auto& [reason, n] : reasons) out[reason] += n;
+  }
+  return out;
+}
+
+std::uint64_t ClaimCountMetric::refused_by_robots_total() const {
+  std::uint64_t n = 0;
+  for (const auto& [reason, k] : refused_by_robots_by_reason()) n += k;
+  return n;
+}
+
 void ClaimCountMetric::to_json(nlohmann::json& out) const {
   const ClaimCounts t = total();
   nlohmann::json robots = nlohmann::json::object();
@@ -54,8 +84,12 @@ void ClaimCountMetric::to_json(nlohmann::json& out) const {
   nlohmann::json refused = {{"total", refused_total()}, {"by_reason", refused_by_reason_},
                             {"by_robot", nlohmann::json::object()}};
   for (const auto& [id, n] : refused_by_robot_) refused["by_robot"][std::to_string(id)] = n;
+  // what the robots refused themselves (their own counts, carried in their claims)
+  nlohmann::json by_robots = {{"total", refused_by_robots_total()}, {"by_reason", refused_by_robots_by_reason()},
+                              {"by_robot", nlohmann::json::object()}};
+  for (const auto& [id, reasons] : refused_by_robots()) by_robots["by_robot"][std::to_string(id)] = reasons;
   out["claims"] = {{"published", t.published}, {"received", t.received}, {"missed", t.missed()},
-                   {"robots", robots}, {"refused", refused}};
+                   {"robots", robots}, {"refused", refused}, {"refused_by_robots", by_robots}};
 }
 
 }  // namespace picket::monitor

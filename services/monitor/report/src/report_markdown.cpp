@@ -63,6 +63,11 @@ void section_summary(std::ostringstream& o, const RunSummary& s, const RunMetric
     o << "| **claims refused** | **" << m.claim_counts().refused_total()
       << " claims were not credited (forged or out of bounds; see Robot processes)** |\n";
   }
+  if (m.claim_counts().refused_by_robots_total() > 0) {
+    o << "| **refused by robots** | **" << m.claim_counts().refused_by_robots_total()
+      << " samples the robots refused themselves (frames, events or teammates' claims not from their owner; see "
+         "Robot processes)** |\n";
+  }
   o << "| scenario | `" << s.scenario << "` (" << md_escape(ctx.scenario_file) << ") |\n";
   if (s.frames == 0) {
     o << "| truth frames | none received (is the sim running, with the same PICKET_DDS_TAG?) |\n";
@@ -424,6 +429,15 @@ void section_processes(std::ostringstream& o, const RunSummary& s, const RunMetr
     o << "\n";
   } else {
     o << "No claim was refused.\n\n";
+  }
+  if (m.claim_counts().refused_by_robots_total() > 0) {
+    o << "Refused by the robots themselves (counts their claims carry: sensor frames and simulator events not from "
+         "the simulator that spawned them, teammates' claims not from the participant that owns that teammate's "
+         "presence):\n\n| robot | reason | refused |\n|---|---|---|\n";
+    for (const auto& [id, reasons] : m.claim_counts().refused_by_robots()) {
+      for (const auto& [reason, n] : reasons) o << "| " << id << " | " << md_escape(reason) << " | " << n << " |\n";
+    }
+    o << "\n";
   }
   o << "| robot | online at end | sessions | frames published | answered | dropped | late | rejected | clamped | "
        "watchdog frames | latency p50 / p99 (ms) | claims | modes |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";

@@ -27,8 +27,11 @@ nlohmann::json status_json(const RunMetrics& m, const std::map<std::uint32_t, do
   for (const auto& [id, r] : m.latest_robots()) ids.insert(id);
   for (const auto& [id, c] : m.latest_claims()) ids.insert(id);
   nlohmann::json robots = nlohmann::json::object();
+  const auto robot_refused = m.claim_counts().refused_by_robots();
   for (const std::uint32_t id : ids) {
     nlohmann::json r = nlohmann::json::object();
+    // what this robot refused itself (frames, events, teammates' claims not from their owner), by reason
+    if (const auto rr = robot_refused.find(id); rr != robot_refused.end()) r["refused"] = rr->second;
     if (const auto s = m.latest_robots().find(id); s != m.latest_robots().end()) {
       r["online"] = s->second.online;
       r["frames_answered"] = s->second.frames_answered;
@@ -44,6 +47,7 @@ nlohmann::json status_json(const RunMetrics& m, const std::map<std::uint32_t, do
     robots[std::to_string(id)] = r;
   }
   out["robots"] = robots;
+  out["refused_by_robots"] = m.claim_counts().refused_by_robots_total();
   return out;
 }
 

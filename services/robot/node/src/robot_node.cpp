@@ -4,6 +4,8 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -11,6 +13,7 @@
 #include <random>
 #include <thread>
 
+#include "picket/common/claim_ownership.hpp"
 #include "picket/robot/frame_freshness.hpp"
 #include "picket/robot/frame_source.hpp"
 #include "picket/robot/robot_wire.hpp"
@@ -23,6 +26,21 @@ using Clock = std::chrono::steady_clock;
 // how long a robot waits for a spawn announcement when frames come from a sim it does not follow yet
 // (none pinned, or the pinned one gone)
 constexpr auto kAwaitSimTimeout = std::chrono::milliseconds(250);
+// at most one line about refused teammate claims per this long (seconds of wall time)
+constexpr double kClaimLogPeriodS = 5.0;
+
+// why a teammate's claim was not credited
+enum class ClaimRefusal : std::uint8_t { kNotOwner, kNoPresence, kUnknownWriter };
+constexpr std::size_t kClaimRefusalCount = 3;
+const char* claim_refusal_name(ClaimRefusal r) {
+  switch (r) {
+    case ClaimRefusal::kNotOwner: return "not_owner";
+    case ClaimRefusal::kNoPresence: return "no_presence";
+    case ClaimRefusal::kUnknownWriter: return "unknown_writer";
+  }
+  return "?";
+}
+std::uint32_t clamp32(std::uint64_t n) { return static_cast<std::uint32_t>(std::min<std::uint64_t>(n, UINT32_MAX)); }
 
 std::uint64_t new_session() {
   std::random_device rd;
@@ -97,17 +115,90 @@ struct RobotNode::Impl {
     ctx.wheels = sent;
     ctx.decision_us = decision_us;
     ctx.stale_frames = freshness.stale_frames();
+    ctx.refused = refusals();
     const ClaimSample c(d, scan, view, ctx);
     claims.write(c.sample());
   }
 
-  // every teammate's newest claim (and the sim time it carries)
+  // what this robot refused so far, as its claims carry it
+  picket_msg_RobotRefusals refusals() const {
+    picket_msg_RobotRefusals r{};
+    r.frames_not_the_sim = clamp32(source.refused(SourceRefusal::kNotTheSim));
+    r.frames_before_sim = clamp32(source.refused(SourceRefusal::kBeforeSim));
+    r.unknown_writer = clamp32(source.refused(SourceRefusal::kUnknownWriter));
+    r.events_foreign = clamp32(source.refused(SourceRefusal::kForeignEvent));
+    r.claims_not_owner = clamp32(claims_refused[static_cast<std::size_t>(ClaimRefusal::kNotOwner)]);
+    r.claims_no_presence = clamp32(claims_refused[static_cast<std::size_t>(ClaimRefusal::kNoPresence)]);
+    r.claims_unknown_writer = clamp32(claims_refused[static_cast<std::size_t>(ClaimRefusal::kUnknownWriter)]);
+    return r;
+  }
+
+  // presence on fleet/robots: the first participant announcing an id owns it (the rule the monitor applies);
+  // another takes it over only once the owner's presence writer is gone
+  void take_presence() {
+    for (;;) {
+      auto samples = presence_reader.take(64);
+      if (samples.empty()) return;
+      std::vector<dds_instance_handle_t> alive;
+      bool have_alive = false;
+      for (std::size_t i = 0; i < samples.size(); ++i) {
+        if (!samples.info(i).valid_data) continue;
+        const std::uint32_t id = samples[i].robot_id;
+        const dds_instance_handle_t writer = samples.info(i).publication_handle;
+        const auto sender = sender_of(presence_reader, samples.info(i));
+        if (!sender) continue;  // gone already: it owns nothing
+        bool owner_alive = false;
+        if (const auto w = ownership.owner_writer(id)) {
+          if (!have_alive) {
+            alive = presence_reader.matched_publications();
+            have_alive = true;
+          }
+          owner_alive = std::find(alive.begin(), alive.end(), *w) != alive.end();
+        }
+        if (!ownership.add_presence(id, *sender, owner_alive, writer)) {
+          spdlog::debug("a second participant ({}) announced live robot {}; its claims will not be credited",
+                        wire::guid_text(*sender), id);
+        }
+      }
+    }
+  }
+
+  // counts a teammate's claim not credited; one log line per period, with how many since the last
+  void refused_claim(ClaimRefusal r, std::uint32_t robot_id, const std::optional<ParticipantGuid>& sender) {
+    ++claims_refused[static_cast<std::size_t>(r)];
+    ++claims_refused_pending;
+    const double now = wall_s();
+    if (now - claims_last_log < kClaimLogPeriodS) return;
+    claims_last_log = now;
+    spdlog::warn("refused {} teammate claim(s) ({}; this one for robot {} from participant {}): a claim counts only "
+                 "from the participant that announced that robot on fleet/robots", claims_refused_pending,
+                 claim_refusal_name(r), robot_id, sender ? wire::guid_text(*sender) : std::string("unknown"));
+    claims_refused_pending = 0;
+  }
+
+  // every teammate's newest claim (and the sim time it carries), credited only from the participant that
+  // owns that teammate's presence (identity by writer, not by the session in the payload)
   void take_claims() {
+    take_presence();
     auto samples = fleet_claims.take(256);
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (!samples.info(i).valid_data) continue;
       const picket_msg_Claim& c = samples[i];
-      if (c.robot_id == options.robot_id) continue;
+      const auto sender = sender_of(fleet_claims, samples.info(i));
+      if (!sender) {
+        refused_claim(ClaimRefusal::kUnknownWriter, c.robot_id, sender);
+        continue;
+      }
+      switch (ownership.judge(c.robot_id, *sender)) {
+        case common::ClaimOwnership::Verdict::kCredit: break;
+        case common::ClaimOwnership::Verdict::kNotOwner:
+          refused_claim(ClaimRefusal::kNotOwner, c.robot_id, sender);
+          continue;
+        case common::ClaimOwnership::Verdict::kNoPresence:
+          refused_claim(ClaimRefusal::kNoPresence, c.robot_id, sender);
+          continue;
+      }
+      if (c.robot_id == options.robot_id) continue;  // our own, credited to ourselves
       PeerClaim p = peer_from_wire(c);
       freshness.heard(p.sim_time_s);
       auto it = peers.find(p.robot_id);
@@ -361,6 +452,11 @@ struct RobotNode::Impl {
     command(last_answered, 0.0, 0.0);
     spdlog::info("stopping on signal {} after {} frames; sent a zero command", shutdown.signal_number(),
                  frames_answered);
+    const auto claims_refused_total = claims_refused[0] + claims_refused[1] + claims_refused[2];
+    if (claims_refused_total > 0) {
+      spdlog::info("teammate claims refused: not_owner {}, no_presence {}, unknown_writer {}",
+                   claims_refused[0], claims_refused[1], claims_refused[2]);
+    }
     if (source.refused_total() > 0) {
       spdlog::info("samples refused by source: not_the_sim {}, before_sim {}, unknown_writer {}, foreign_event {}",
                    source.refused(SourceRefusal::kNotTheSim), source.refused(SourceRefusal::kBeforeSim),
@@ -388,6 +484,10 @@ struct RobotNode::Impl {
   FrameFreshness freshness;
   FrameSource source;
   RefusalLog refusal_log;
+  common::ClaimOwnership ownership;  // who owns each robot id's presence (whose claims are credited)
+  std::array<std::uint64_t, kClaimRefusalCount> claims_refused{};
+  std::uint64_t claims_refused_pending{0};
+  double claims_last_log{-1e300};
   Clock::time_point started{Clock::now()};
   bool stale_spell{false};
   std::map<std::uint32_t, PeerClaim> peers;

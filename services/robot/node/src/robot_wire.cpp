@@ -112,6 +112,7 @@ ClaimSample::ClaimSample(const Decision& d, const SonarScan& scan, const ImageVi
   sample_.right_rad_s = ctx.wheels.right_rad_s;
   sample_.decision_us = ctx.decision_us;
   sample_.stale_frames = ctx.stale_frames;
+  sample_.refused = ctx.refused;
 }
 
 PresenceSample::PresenceSample(std::uint32_t robot_id, std::uint64_t session, std::uint32_t pid, std::string policy,

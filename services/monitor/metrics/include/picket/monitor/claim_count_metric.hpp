@@ -1,5 +1,6 @@
 // claims published (from each session's sequence numbers) against claims received, per robot, and
-// the claims refused (forged or out of bounds) per reason
+// the claims refused (forged or out of bounds) per reason; and what the robots themselves refused
+// (frames, events and teammates' claims not from their owner), as their credited claims report it
 #pragma once
 
 #include <cstdint>
@@ -31,6 +32,12 @@ class ClaimCountMetric : public Metric {
   const std::map<std::string, std::uint64_t>& refused_by_reason() const { return refused_by_reason_; }
   const std::map<std::uint32_t, std::uint64_t>& refused_by_robot() const { return refused_by_robot_; }
   std::uint64_t refused_total() const;
+  // what each robot refused itself (summed over its sessions, each session's newest count): robot id ->
+  // reason -> count, only reasons with a non-zero count
+  std::map<std::uint32_t, std::map<std::string, std::uint64_t>> refused_by_robots() const;
+  // the same summed over robots, per reason, and in all
+  std::map<std::string, std::uint64_t> refused_by_robots_by_reason() const;
+  std::uint64_t refused_by_robots_total() const;
 
  private:
   struct Session {
@@ -38,6 +45,7 @@ class ClaimCountMetric : public Metric {
     std::uint64_t received{0};  // claims received
     std::uint64_t last_seq{0};  // to drop an immediate duplicate
     bool any{false};
+    std::map<std::string, std::uint64_t> robot_refused;  // the newest (largest) count per reason
   };
   std::map<std::uint32_t, std::map<std::uint64_t, Session>> sessions_;  // robot -> session -> counts
   std::map<std::string, std::uint64_t> refused_by_reason_;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -96,6 +97,9 @@ struct ClaimSample {
   double yaw_rad{0.0};
   std::vector<SightingSample> sightings; // every intruder it sees
   double decision_us{kNaN};              // time the robot spent deciding
+  // what the robot itself refused so far in its session, by reason ("frames_not_the_sim", "claims_not_owner",
+  // ...; the wire's RobotRefusals field names): counts only grow within a session
+  std::map<std::string, std::uint64_t> robot_refused;
 };
 
 // one simulator event

@@ -37,6 +37,7 @@ struct ClaimContext {
   WheelCommand wheels;             // the command actually sent
   float decision_us{0.0F};
   std::uint32_t stale_frames{0};
+  picket_msg_RobotRefusals refused{};  // what the robot refused so far
 };
 
 // A claim sample whose strings and sighting sequence borrow from this object: keep it alive and
