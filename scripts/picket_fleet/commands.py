@@ -257,8 +257,10 @@ def cmd_status(args):
     t = sim_time_now(run)
     if t is not None:
         print(f"truth record: sim time {t:.1f} s")
+    if status.get("refused_by_robots"):
+        print(f"refused by the robots themselves (forged frames, events, claims): {status['refused_by_robots']}")
     print(f"{'name':<10} {'id':>3} {'pid':>7} {'process':<8} {'body':<8} {'follows':<8} {'answered':>8} "
-          f"{'last frame age':>14}")
+          f"{'last frame age':>14} {'refused':>8}")
     last = {}
     for p in procs["processes"]:
         last.pop(p["name"], None)
@@ -274,8 +276,11 @@ def cmd_status(args):
         follows = r.get("target") or "-"
         answered = str(r.get("frames_answered", "-")) if r else "-"
         lfa = f"{r['last_frame_age_s']:.2f} s" if r.get("last_frame_age_s") is not None else "-"
+        refused = r.get("refused") if r else None
+        refused_text = str(sum(v for v in refused.values() if isinstance(v, int))) if isinstance(refused, dict) else \
+            ("0" if r else "-")
         print(f"{p['name']:<10} {p['id'] if p['id'] is not None else '-':>3} {p['pid']:>7} {st:<8} {body:<8} "
-              f"{follows:<8} {answered:>8} {lfa:>14}")
+              f"{follows:<8} {answered:>8} {lfa:>14} {refused_text:>8}")
     return 0
 
 
