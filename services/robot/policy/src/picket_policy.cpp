@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "picket/robot/assignment.hpp"
+#include "picket/robot/far_blob.hpp"
 
 namespace picket::robot {
 namespace {
@@ -247,7 +248,38 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
     }
     return blob;
   };
-  if (mine && role.backup) {
+  // a blob seen only from beyond depth range that no known track explains (own or teammates'
+  // sightings, by bearing): a robot without a follower's role (a spare, or a backup, whose watch
+  // list then cannot explain it either) drives toward it until depth places it and the rule
+  // hands it out. A follower never detours.
+  std::optional<std::size_t> unexplained_far;
+  if (has_pose && (!mine || role.backup)) {
+    std::vector<FarBlob> far_blobs;
+    std::vector<std::size_t> far_sighting;
+    for (std::size_t i = 0; i < out.sightings.size(); ++i) {
+      const ColourSighting& s = out.sightings[i];
+      if (s.distance_m || !std::isfinite(bearings[i]) || !s.visible()) continue;
+      double half = 0.0;
+      if (image.has_intrinsics() && s.box.width > 0) {
+        half = 0.5 * std::abs(image.bearing_of_column(s.box.x) - image.bearing_of_column(s.box.x + s.box.width - 1));
+      }
+      far_blobs.push_back({s.name, bearings[i], half, s.total_pixels()});
+      far_sighting.push_back(i);
+    }
+    if (!far_blobs.empty()) {
+      std::vector<KnownTarget> known;
+      known.reserve(tracks.size());
+      for (std::size_t k = 0; k < tracks.size(); ++k) known.push_back({tracks[k].colour, targets[k]});
+      const WorldPoint camera{pose.x_m + pursuit.camera_forward_m * std::cos(pose.yaw_rad),
+                              pose.y_m + pursuit.camera_forward_m * std::sin(pose.yaw_rad)};
+      if (auto pick = far_blob_to_approach(far_blobs, camera, pose.yaw_rad, known, params_.far_blob)) {
+        unexplained_far = far_sighting[*pick];
+      }
+    }
+  }
+  if (unexplained_far) holding_watch_ = false;
+
+  if (mine && role.backup && !unexplained_far) {
     // a backup: stand where every watched target is in view, its follower clear of the line of sight
     const Track& t = tracks[*mine];
     out.target = t.colour;
@@ -276,7 +308,7 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
       goal = {wrap_angle(std::atan2(dy, dx) - pose.yaw_rad), std::min(params_.watch.speed_m_s, 0.6 * away)};
       mode = Mode::kNavigate;
     }
-  } else if (mine) {
+  } else if (mine && !role.backup) {
     const Track& t = tracks[*mine];
     out.target = t.colour;
     const std::optional<std::size_t> blob = own_blob(*mine);
@@ -305,8 +337,9 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
       }
     }
   } else {
-    // nothing assigned. Without odometry: the nearest measured blob, by its own bearing and depth.
-    // A blob too far for a depth reading is approached. Else explore.
+    // nothing assigned (or a backup drawn by an unexplained far blob). Without odometry: the
+    // nearest measured blob, by its own bearing and depth, else the largest far blob. With it:
+    // the unexplained far blob. Else explore.
     std::optional<std::size_t> near;
     std::optional<std::size_t> far;
     for (std::size_t i = 0; i < out.sightings.size(); ++i) {
@@ -321,7 +354,10 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
       out.target = out.sightings[*near].name;
       lost_side_ = bearings[*near] >= 0.0 ? 1.0 : -1.0;
       pursue(bearings[*near], *out.sightings[*near].distance_m, nullptr);
-    } else if (far && (tracks.empty() || !has_pose)) {
+    } else if (has_pose && unexplained_far) {
+      goal = {bearings[*unexplained_far], pursuit.search_speed_m_s};
+      mode = Mode::kSearch;
+    } else if (far && !has_pose) {
       goal = {bearings[*far], pursuit.search_speed_m_s};
       mode = Mode::kSearch;
     } else {

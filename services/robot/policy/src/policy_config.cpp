@@ -186,8 +186,15 @@ constexpr std::array<Key<WatchConfig>, 7> kWatchKeys{{
     {"speed_m_s", &WatchConfig::speed_m_s, above(0.0), "driving to the stand, m/s"},
 }};
 
-constexpr std::array<std::string_view, 9> kPicketSections{"pursuit", "blobs",  "depth",      "planner", "escape",
-                                                          "explorer", "board", "assignment", "watch"};
+constexpr std::array<Key<FarBlobConfig>, 2> kFarBlobKeys{{
+    {"bearing_tolerance_rad", &FarBlobConfig::bearing_tolerance_rad, within(0.0, 1.5),
+     "a track this far off a far blob's bearing (beyond its width) explains it, rad"},
+    {"position_error_m", &FarBlobConfig::position_error_m, at_least(0.0),
+     "a track's position error, widening the angle for nearer tracks, m"},
+}};
+
+constexpr std::array<std::string_view, 10> kPicketSections{"pursuit", "blobs",  "depth",      "planner", "escape",
+                                                           "explorer", "board", "assignment", "watch",   "far_blob"};
 
 
 std::string text(double value) { return config::format_number(value); }
@@ -359,6 +366,7 @@ void validate_picket(const PicketParams& p) {
   check_section<BoardConfig>(kBoardKeys, p.board, "picket.board");
   check_section<AssignmentConfig>(kAssignmentKeys, p.assignment, "picket.assignment");
   check_section<WatchConfig>(kWatchKeys, p.watch, "picket.watch");
+  check_section<FarBlobConfig>(kFarBlobKeys, p.far_blob, "picket.far_blob");
   // rules between keys, reported at the key a user would change
   if (p.pursuit.hold_band_m >= p.pursuit.standoff_m) {
     throw PolicyConfigError("picket.pursuit.hold_band_m", "= " + text(p.pursuit.hold_band_m) +
@@ -422,6 +430,7 @@ void apply_policy_document(const config::Value& root, PolicyConfig& config) {
     read_section<BoardConfig>(section, "board", kBoardKeys, p.board, lines);
     read_section<AssignmentConfig>(section, "assignment", kAssignmentKeys, p.assignment, lines);
     read_section<WatchConfig>(section, "watch", kWatchKeys, p.watch, lines);
+    read_section<FarBlobConfig>(section, "far_blob", kFarBlobKeys, p.far_blob, lines);
   }
   try {
     validate(out);

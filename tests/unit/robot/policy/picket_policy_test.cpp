@@ -270,6 +270,84 @@ TEST_CASE("picket: a spare robot far from every intruder explores instead of pil
   CHECK(d.wheels.left_rad_s > 0.5);  // exploring, driving
 }
 
+namespace {
+
+// robot 1 follows a blue intruder near (10, 0) from (8, 0); the claim of robot 1 at `t`
+PeerClaim blue_follower(double t) {
+  PeerClaim p = peer(1, t, 8.0, 0.0, 0.0);
+  p.target = "blue";
+  p.target_distance_m = 1.75;
+  p.target_bearing_rad = 0.0;
+  p.following = true;
+  p.sightings.push_back({"blue", 1.75, 0.0});
+  return p;
+}
+
+// robot 3's view from the origin facing +x: a green blob beyond depth range (no depth reading)
+// on the bearing of (gx, gy)
+TestFrame far_green(double gx, double gy) {
+  TestFrame f(160, 120, test::kFloorGrey, 0);
+  const double b = std::atan2(gy, gx - 0.05);
+  const int column = static_cast<int>(std::lround(80.0 - kFx * std::tan(b) - 0.5));
+  f.fill(column - 3, 50, 6, 12, test::kGreenPaint, 0);
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("picket: a robot without a follower's role approaches a far blob no known track explains", "[policy]") {
+  // blue is known and followed (robot 1); robot 3 sees green only from beyond depth range, at
+  // (18, +-6) or (18, 0) off blue's bearing: a spare (max one robot per intruder) and a backup
+  // (of blue) both turn toward the blob's bearing and drive, instead of exploring or watching
+  for (const int followers : {1, 2}) {
+    for (const double gy : {6.0, -6.0}) {
+      INFO("max_followers " << followers << ", green at y " << gy);
+      PicketParams params = still_params();
+      params.assignment.max_followers = followers;
+      PicketPolicy r3(PolicyConfig{}, params);
+      const TestFrame view = far_green(18.0, gy);
+      Decision d;
+      for (std::uint64_t f = 1; f <= 3; ++f) {
+        r3.observe_fleet(3, std::vector<PeerClaim>{blue_follower(kPeriod * static_cast<double>(f))});
+        d = r3.decide(scan_at(f, 0.0, 0.0, 0.0), view_of(view));
+      }
+      REQUIRE(r3.tracks().size() == 1);  // blue only: green has no position yet
+      CHECK(r3.role().backup == (followers == 2));
+      CHECK(d.mode == Mode::kSearch);
+      CHECK_FALSE(d.target.has_value());  // not claimed: nobody takes it for followed
+      CHECK(turn_of(d) * gy > 0.3);       // toward the blob's side
+    }
+  }
+}
+
+TEST_CASE("picket: a far blob a teammate's shared sighting explains is no detour", "[policy]") {
+  // as above, but robot 4 stands 1.75 m from green's face and shares its sighting: green is a
+  // track, followed by robot 4; robot 3 (a spare) explores, it does not drive to the blob
+  PicketParams params = still_params();
+  params.assignment.max_followers = 1;
+  PicketPolicy r3(PolicyConfig{}, params);
+  const TestFrame view = far_green(18.0, 6.0);
+  auto green_follower = [](double t) {
+    PeerClaim p = peer(4, t, 16.0, 6.0, 0.0);  // green's centre at 16 + 0.05 + 1.75 + 0.2 = 18.0
+    p.target = "green";
+    p.target_distance_m = 1.75;
+    p.target_bearing_rad = 0.0;
+    p.following = true;
+    p.sightings.push_back({"green", 1.75, 0.0});
+    return p;
+  };
+  Decision d;
+  for (std::uint64_t f = 1; f <= 3; ++f) {
+    const double t = kPeriod * static_cast<double>(f);
+    r3.observe_fleet(3, std::vector<PeerClaim>{blue_follower(t), green_follower(t)});
+    d = r3.decide(scan_at(f, 0.0, 0.0, 0.0), view_of(view));
+  }
+  REQUIRE(r3.tracks().size() == 2);
+  CHECK_FALSE(r3.role().target.has_value());
+  CHECK(d.mode == Mode::kNavigate);  // exploring
+  CHECK_FALSE(d.target.has_value());
+}
+
 TEST_CASE("picket: a wall straight ahead is not driven into", "[policy]") {
   PicketPolicy policy(PolicyConfig{});
   policy.observe_fleet(1, {});

@@ -7,6 +7,7 @@
 #include "picket/robot/blob_detector.hpp"
 #include "picket/robot/depth_obstacles.hpp"
 #include "picket/robot/explorer.hpp"
+#include "picket/robot/far_blob.hpp"
 #include "picket/robot/local_planner.hpp"
 #include "picket/robot/target_board.hpp"
 #include "picket/robot/wedge_escape.hpp"
@@ -43,6 +44,7 @@ struct PicketParams {
   BoardConfig board;                // world tracks of intruders
   AssignmentConfig assignment;      // the shared assignment rule
   WatchConfig watch;                // where a backup stands
+  FarBlobConfig far_blob;           // when a blob beyond depth range is an intruder already known
 };
 
 }  // namespace picket::robot
