@@ -251,11 +251,12 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
   // a blob seen only from beyond depth range that no known track explains (own or teammates'
   // sightings, by bearing): a robot without a follower's role (a spare, or a backup, whose watch
   // list then cannot explain it either) drives toward it until depth places it and the rule
-  // hands it out. A follower never detours.
-  std::optional<std::size_t> unexplained_far;
+  // hands it out, and a spare on along its last world bearing for a while when it drops out of
+  // view. A follower never detours.
+  std::optional<double> far_heading;  // robot frame: toward the unexplained far blob, seen or remembered
+  if (!has_pose || (mine && !role.backup) || now < (far_lead_ ? far_lead_->t_s : now)) far_lead_.reset();
   if (has_pose && (!mine || role.backup)) {
     std::vector<FarBlob> far_blobs;
-    std::vector<std::size_t> far_sighting;
     for (std::size_t i = 0; i < out.sightings.size(); ++i) {
       const ColourSighting& s = out.sightings[i];
       if (s.distance_m || !std::isfinite(bearings[i]) || !s.visible()) continue;
@@ -264,22 +265,35 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
         half = 0.5 * std::abs(image.bearing_of_column(s.box.x) - image.bearing_of_column(s.box.x + s.box.width - 1));
       }
       far_blobs.push_back({s.name, bearings[i], half, s.total_pixels()});
-      far_sighting.push_back(i);
     }
-    if (!far_blobs.empty()) {
-      std::vector<KnownTarget> known;
-      known.reserve(tracks.size());
-      for (std::size_t k = 0; k < tracks.size(); ++k) known.push_back({tracks[k].colour, targets[k]});
-      const WorldPoint camera{pose.x_m + pursuit.camera_forward_m * std::cos(pose.yaw_rad),
-                              pose.y_m + pursuit.camera_forward_m * std::sin(pose.yaw_rad)};
-      if (auto pick = far_blob_to_approach(far_blobs, camera, pose.yaw_rad, known, params_.far_blob)) {
-        unexplained_far = far_sighting[*pick];
+    std::vector<KnownTarget> known;
+    known.reserve(tracks.size());
+    for (std::size_t k = 0; k < tracks.size(); ++k) known.push_back({tracks[k].colour, targets[k]});
+    const WorldPoint camera{pose.x_m + pursuit.camera_forward_m * std::cos(pose.yaw_rad),
+                            pose.y_m + pursuit.camera_forward_m * std::sin(pose.yaw_rad)};
+    if (auto pick = far_blob_to_approach(far_blobs, camera, pose.yaw_rad, known, params_.far_blob)) {
+      far_heading = far_blobs[*pick].bearing_rad;
+      far_lead_ = FarLead{far_blobs[*pick].colour, wrap_angle(pose.yaw_rad + far_blobs[*pick].bearing_rad),
+                          far_blobs[*pick].half_width_rad, now};
+    } else if (far_lead_ && !mine && now - far_lead_->t_s <= params_.far_blob.memory_s) {
+      // out of view (avoidance or an escape turned the camera away): a far blob's direction
+      // barely changes over a few metres, so its last world bearing still leads a spare to it,
+      // until a track explains it. A backup goes back to its watch at once (its watch is what
+      // makes a takeover fast; only a blob in view is worth leaving it for).
+      const FarBlob remembered{far_lead_->colour, wrap_angle(far_lead_->world_bearing_rad - pose.yaw_rad),
+                               far_lead_->half_width_rad, 0};
+      if (far_blob_explained(remembered, camera, pose.yaw_rad, known, params_.far_blob)) {
+        far_lead_.reset();
+      } else {
+        far_heading = remembered.bearing_rad;
       }
+    } else {
+      far_lead_.reset();
     }
   }
-  if (unexplained_far) holding_watch_ = false;
+  if (far_heading) holding_watch_ = false;
 
-  if (mine && role.backup && !unexplained_far) {
+  if (mine && role.backup && !far_heading) {
     // a backup: stand where every watched target is in view, its follower clear of the line of sight
     const Track& t = tracks[*mine];
     out.target = t.colour;
@@ -354,8 +368,8 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
       out.target = out.sightings[*near].name;
       lost_side_ = bearings[*near] >= 0.0 ? 1.0 : -1.0;
       pursue(bearings[*near], *out.sightings[*near].distance_m, nullptr);
-    } else if (has_pose && unexplained_far) {
-      goal = {bearings[*unexplained_far], pursuit.search_speed_m_s};
+    } else if (has_pose && far_heading) {
+      goal = {*far_heading, pursuit.search_speed_m_s};
       mode = Mode::kSearch;
     } else if (far && !has_pose) {
       goal = {bearings[*far], pursuit.search_speed_m_s};

@@ -186,11 +186,13 @@ constexpr std::array<Key<WatchConfig>, 7> kWatchKeys{{
     {"speed_m_s", &WatchConfig::speed_m_s, above(0.0), "driving to the stand, m/s"},
 }};
 
-constexpr std::array<Key<FarBlobConfig>, 2> kFarBlobKeys{{
+constexpr std::array<Key<FarBlobConfig>, 3> kFarBlobKeys{{
     {"bearing_tolerance_rad", &FarBlobConfig::bearing_tolerance_rad, within(0.0, 1.5),
      "a track this far off a far blob's bearing (beyond its width) explains it, rad"},
     {"position_error_m", &FarBlobConfig::position_error_m, at_least(0.0),
      "a track's position error, widening the angle for nearer tracks, m"},
+    {"memory_s", &FarBlobConfig::memory_s, at_least(0.0),
+     "an unexplained far blob out of view is still driven toward this long, s"},
 }};
 
 constexpr std::array<std::string_view, 10> kPicketSections{"pursuit", "blobs",  "depth",      "planner", "escape",

@@ -320,6 +320,30 @@ TEST_CASE("picket: a robot without a follower's role approaches a far blob no kn
   }
 }
 
+TEST_CASE("picket: an unexplained far blob out of view is still approached by its last bearing, for a while",
+          "[policy]") {
+  PicketParams params = still_params();
+  params.assignment.max_followers = 1;
+  PicketPolicy r3(PolicyConfig{}, params);
+  const TestFrame view = far_green(18.0, 6.0);  // about 0.32 rad left
+  const TestFrame empty(160, 120, test::kFloorGrey, 0);
+  std::uint64_t f = 1;
+  for (; f <= 3; ++f) {
+    r3.observe_fleet(3, std::vector<PeerClaim>{blue_follower(kPeriod * static_cast<double>(f))});
+    r3.decide(scan_at(f, 0.0, 0.0, 0.0), view_of(view));
+  }
+  // turned 0.6 rad right (an obstacle avoided), the blob out of the image: it turns back left
+  r3.observe_fleet(3, std::vector<PeerClaim>{blue_follower(kPeriod * static_cast<double>(f))});
+  Decision d = r3.decide(scan_at(f, 0.0, 0.0, -0.6), view_of(empty));
+  CHECK(d.mode == Mode::kSearch);
+  CHECK(turn_of(d) > 0.3);
+  // past the memory it explores
+  const auto late = static_cast<std::uint64_t>(std::ceil((params.far_blob.memory_s + 0.5) / kPeriod)) + f;
+  r3.observe_fleet(3, std::vector<PeerClaim>{blue_follower(kPeriod * static_cast<double>(late))});
+  d = r3.decide(scan_at(late, 0.0, 0.0, -0.6), view_of(empty));
+  CHECK(d.mode == Mode::kNavigate);
+}
+
 TEST_CASE("picket: a far blob a teammate's shared sighting explains is no detour", "[policy]") {
   // as above, but robot 4 stands 1.75 m from green's face and shares its sighting: green is a
   // track, followed by robot 4; robot 3 (a spare) explores, it does not drive to the blob

@@ -198,7 +198,11 @@ picket:
     max_followers: 3
   watch:
     distance_m: 3.0
+  far_blob:
+    memory_s: 4.0
 )");
+  CHECK(c.picket.far_blob.memory_s == 4.0);
+  CHECK(c.picket.far_blob.bearing_tolerance_rad == FarBlobConfig{}.bearing_tolerance_rad);
   CHECK(c.picket.claim_expiry_s == 0.5);
   CHECK(c.picket.pursuit.standoff_m == 2.0);
   CHECK(c.picket.pursuit.hold_band_m == PursuitParams{}.hold_band_m);  // unnamed keys keep their defaults
@@ -220,6 +224,8 @@ TEST_CASE("picket: a bad, unknown or inconsistent picket key names the file, lin
   CHECK_THROWS_WITH(from_yaml("picket:\n  pursuit:\n    standoff_m: 1.5\n  watch:\n    half_view_rad: 2\n"),
                     Catch::Contains("test.yaml:5:") && Catch::Contains("picket.watch.half_view_rad") &&
                         Catch::Contains("(0, 1.5)"));
+  CHECK_THROWS_WITH(from_yaml("picket:\n  far_blob:\n    bearing_tolerance_rad: -0.1\n"),
+                    Catch::Contains("test.yaml:3:") && Catch::Contains("picket.far_blob.bearing_tolerance_rad"));
   CHECK_THROWS_WITH(from_yaml("picket:\n  claim_expiry_s: 0\n"),
                     Catch::Contains("test.yaml:2:") && Catch::Contains("picket.claim_expiry_s"));
   CHECK_THROWS_WITH(from_yaml("picket:\n  assignment:\n    max_followers: 1.5\n"),

@@ -29,6 +29,8 @@ struct KnownTarget {
 struct FarBlobConfig {
   double bearing_tolerance_rad{0.08};  // beyond the blob's own width, a track this far off its bearing explains it
   double position_error_m{1.0};        // a track's position is this uncertain: nearer tracks get more angle
+  double memory_s{8.0};                // an unexplained far blob out of view (avoidance turned away) is still
+                                       // driven toward, by its last world bearing, this long
 };
 
 // true when a known target of the blob's colour lies along its bearing, seen from the camera at

@@ -77,6 +77,14 @@ class PicketPolicy : public Policy {
   double last_heading_rad_{0.0};
   double lost_side_{1.0};            // +1: the target was last seen on the left
   double last_bearing_rad_{0.0};
+  // the last unexplained far blob this robot saw: its world bearing, half width, colour, when
+  struct FarLead {
+    std::string colour;
+    double world_bearing_rad{0.0};
+    double half_width_rad{0.0};
+    double t_s{0.0};
+  };
+  std::optional<FarLead> far_lead_;
   bool holding_watch_{false};        // a backup at its stand (hysteresis between arrive_m and leave_m)
   enum class BraitenbergState { kForward, kLeft, kRight } braitenberg_state_{BraitenbergState::kForward};
 };
