@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "picket/robot/assignment.hpp"
+#include "picket/robot/far_blob.hpp"
 
 namespace picket::robot {
 namespace {
@@ -247,7 +248,52 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
     }
     return blob;
   };
-  if (mine && role.backup) {
+  // a blob seen only from beyond depth range that no known track explains (own or teammates'
+  // sightings, by bearing): a robot without a follower's role (a spare, or a backup, whose watch
+  // list then cannot explain it either) drives toward it until depth places it and the rule
+  // hands it out, and a spare on along its last world bearing for a while when it drops out of
+  // view. A follower never detours.
+  std::optional<double> far_heading;  // robot frame: toward the unexplained far blob, seen or remembered
+  if (!has_pose || (mine && !role.backup) || now < (far_lead_ ? far_lead_->t_s : now)) far_lead_.reset();
+  if (has_pose && (!mine || role.backup)) {
+    std::vector<FarBlob> far_blobs;
+    for (std::size_t i = 0; i < out.sightings.size(); ++i) {
+      const ColourSighting& s = out.sightings[i];
+      if (s.distance_m || !std::isfinite(bearings[i]) || !s.visible()) continue;
+      double half = 0.0;
+      if (image.has_intrinsics() && s.box.width > 0) {
+        half = 0.5 * std::abs(image.bearing_of_column(s.box.x) - image.bearing_of_column(s.box.x + s.box.width - 1));
+      }
+      far_blobs.push_back({s.name, bearings[i], half, s.total_pixels()});
+    }
+    std::vector<KnownTarget> known;
+    known.reserve(tracks.size());
+    for (std::size_t k = 0; k < tracks.size(); ++k) known.push_back({tracks[k].colour, targets[k]});
+    const WorldPoint camera{pose.x_m + pursuit.camera_forward_m * std::cos(pose.yaw_rad),
+                            pose.y_m + pursuit.camera_forward_m * std::sin(pose.yaw_rad)};
+    if (auto pick = far_blob_to_approach(far_blobs, camera, pose.yaw_rad, known, params_.far_blob)) {
+      far_heading = far_blobs[*pick].bearing_rad;
+      far_lead_ = FarLead{far_blobs[*pick].colour, wrap_angle(pose.yaw_rad + far_blobs[*pick].bearing_rad),
+                          far_blobs[*pick].half_width_rad, now};
+    } else if (far_lead_ && !mine && now - far_lead_->t_s <= params_.far_blob.memory_s) {
+      // out of view (avoidance or an escape turned the camera away): a far blob's direction
+      // barely changes over a few metres, so its last world bearing still leads a spare to it,
+      // until a track explains it. A backup goes back to its watch at once (its watch is what
+      // makes a takeover fast; only a blob in view is worth leaving it for).
+      const FarBlob remembered{far_lead_->colour, wrap_angle(far_lead_->world_bearing_rad - pose.yaw_rad),
+                               far_lead_->half_width_rad, 0};
+      if (far_blob_explained(remembered, camera, pose.yaw_rad, known, params_.far_blob)) {
+        far_lead_.reset();
+      } else {
+        far_heading = remembered.bearing_rad;
+      }
+    } else {
+      far_lead_.reset();
+    }
+  }
+  if (far_heading) holding_watch_ = false;
+
+  if (mine && role.backup && !far_heading) {
     // a backup: stand where every watched target is in view, its follower clear of the line of sight
     const Track& t = tracks[*mine];
     out.target = t.colour;
@@ -276,7 +322,7 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
       goal = {wrap_angle(std::atan2(dy, dx) - pose.yaw_rad), std::min(params_.watch.speed_m_s, 0.6 * away)};
       mode = Mode::kNavigate;
     }
-  } else if (mine) {
+  } else if (mine && !role.backup) {
     const Track& t = tracks[*mine];
     out.target = t.colour;
     const std::optional<std::size_t> blob = own_blob(*mine);
@@ -305,8 +351,9 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
       }
     }
   } else {
-    // nothing assigned. Without odometry: the nearest measured blob, by its own bearing and depth.
-    // A blob too far for a depth reading is approached. Else explore.
+    // nothing assigned (or a backup drawn by an unexplained far blob). Without odometry: the
+    // nearest measured blob, by its own bearing and depth, else the largest far blob. With it:
+    // the unexplained far blob. Else explore.
     std::optional<std::size_t> near;
     std::optional<std::size_t> far;
     for (std::size_t i = 0; i < out.sightings.size(); ++i) {
@@ -321,7 +368,10 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
       out.target = out.sightings[*near].name;
       lost_side_ = bearings[*near] >= 0.0 ? 1.0 : -1.0;
       pursue(bearings[*near], *out.sightings[*near].distance_m, nullptr);
-    } else if (far && (tracks.empty() || !has_pose)) {
+    } else if (has_pose && far_heading) {
+      goal = {*far_heading, pursuit.search_speed_m_s};
+      mode = Mode::kSearch;
+    } else if (far && !has_pose) {
       goal = {bearings[*far], pursuit.search_speed_m_s};
       mode = Mode::kSearch;
     } else {
