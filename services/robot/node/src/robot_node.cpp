@@ -28,6 +28,8 @@ using Clock = std::chrono::steady_clock;
 constexpr auto kAwaitSimTimeout = std::chrono::milliseconds(250);
 // at most one line about refused teammate claims per this long (seconds of wall time)
 constexpr double kClaimLogPeriodS = 5.0;
+// a teammate claim this far behind the one kept for it comes from a restarted sim (its clock starts at 0)
+constexpr double kClockRestart_s = 2.0;
 
 // why a teammate's claim was not credited
 enum class ClaimRefusal : std::uint8_t { kNotOwner, kNoPresence, kUnknownWriter };
@@ -202,7 +204,9 @@ struct RobotNode::Impl {
       PeerClaim p = peer_from_wire(c);
       freshness.heard(p.sim_time_s);
       auto it = peers.find(p.robot_id);
-      if (it == peers.end() || p.sim_time_s >= it->second.sim_time_s || c.session != peer_sessions[p.robot_id]) {
+      // newer replaces older; a claim far behind the kept one means the sim clock restarted (a new sim)
+      if (it == peers.end() || p.sim_time_s >= it->second.sim_time_s ||
+          p.sim_time_s < it->second.sim_time_s - kClockRestart_s || c.session != peer_sessions[p.robot_id]) {
         peer_sessions[p.robot_id] = c.session;
         peers[p.robot_id] = std::move(p);
       }
@@ -245,10 +249,14 @@ struct RobotNode::Impl {
   }
 
   // a new simulator session: what the old one said about frames no longer applies
+  // a new sim session: its frames, clock and world start again, so nothing of the old one is kept
   void forget_frames() {
     image = {};
     has_image = false;
     image_frame = 0;
+    peers.clear();  // teammates' claims of the old world (its sim times would outrank the new ones)
+    peer_sessions.clear();
+    peer_list.clear();
   }
 
   // events about this process: a refusal ends it; "spawned"/"taken over" pins the sim whose frames count

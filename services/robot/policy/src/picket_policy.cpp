@@ -14,6 +14,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 // a claim stamped this far ahead of our own frame comes from another run of the sim: ignored
 constexpr double kFutureClaimS = 1.0;
+// a frame this far behind the previous one comes from a restarted sim (its clock starts at 0 again)
+constexpr double kClockRestartS = 2.0;
 constexpr int kTeammatePoints = 8;  // points on a teammate's circle
 
 // Webots' Pioneer 3-DX sample (pioneer3dx_collision_avoidance.c): weights of so0..so7 on the
@@ -105,11 +107,31 @@ std::vector<PeerClaim> PicketPolicy::live_peers(double now_s) const {
   return out;
 }
 
+void PicketPolicy::start_over() {
+  board_ = TargetBoard(params_.board);
+  obstacles_ = ObstacleMemory(params_.planner, params_.body);
+  escape_ = WedgeEscape(params_.escape);
+  explorer_ = Explorer(params_.explorer);
+  depth_points_.clear();
+  assigned_id_ = 0;
+  role_ = Role{};
+  last_heading_rad_ = 0.0;
+  lost_side_ = 1.0;
+  last_bearing_rad_ = 0.0;
+  far_lead_.reset();
+  holding_watch_ = false;
+  braitenberg_state_ = BraitenbergState::kForward;
+}
+
 Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
   Decision out;
   out.frame = sonar.frame;
   out.sim_time_s = sonar.sim_time_s;
   const double now = sonar.sim_time_s;
+  // tracks, memory, timers and teammates' claims are in the old sim's time: they would hold for as long
+  // as the old run had lasted
+  if (last_now_s_ && std::isfinite(now) && now < *last_now_s_ - kClockRestartS) start_over();
+  if (std::isfinite(now)) last_now_s_ = now;
   const PursuitParams& pursuit = params_.pursuit;
   const bool has_pose = sonar.has_odom && std::isfinite(sonar.odom_x_m) && std::isfinite(sonar.odom_y_m) &&
                         std::isfinite(sonar.odom_yaw_rad);

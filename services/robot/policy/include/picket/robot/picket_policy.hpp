@@ -58,6 +58,8 @@ class PicketPolicy : public Policy {
     double speed_m_s{0.0};
   };
   std::vector<PeerClaim> live_peers(double now_s) const;
+  // a restarted sim (its clock far behind the last frame's): forget everything of the old world
+  void start_over();
   WheelCommand braitenberg(const SonarScan& sonar, const Goal& goal, Mode& mode);
 
   PolicyConfig config_;
@@ -86,6 +88,7 @@ class PicketPolicy : public Policy {
   };
   std::optional<FarLead> far_lead_;
   bool holding_watch_{false};        // a backup at its stand (hysteresis between arrive_m and leave_m)
+  std::optional<double> last_now_s_;  // the previous frame's sim time
   enum class BraitenbergState { kForward, kLeft, kRight } braitenberg_state_{BraitenbergState::kForward};
 };
 
