@@ -198,6 +198,8 @@ class Faults(unittest.TestCase):
                   "sim_resume", "sim_restart", "monitor_kill", "network", "all"):
             self.assertIn(k, kinds)
 
+    SLACK = 4  # truth rows after a fault-log offset that may still be from before the change
+
     def rows_after(self, event, rid):
         return [fr["robots"][str(rid)] for fr in inv.frames_between(self.record(), event["truth_offset"])
                 if str(rid) in fr["robots"]]
@@ -220,7 +222,9 @@ class Faults(unittest.TestCase):
         self.assertIn("drop 2:50 %", out)
         drop = self.last_event("sensor_drop")
         time.sleep(4)
-        r1 = self.rows_after(lat, 1)
+        # the truth record is written by its own process and may trail the sim by a few frames: frames sent
+        # before the change was applied can still land after the fault log's offset (SLACK rows)
+        r1 = self.rows_after(lat, 1)[self.SLACK:]
         self.assertTrue(r1 and all(r[11] == 400 for r in r1), "the truth shows 400 ms on robot 1")
         with open(robot1_log, errors="replace") as f:
             f.seek(log_off)
@@ -236,8 +240,8 @@ class Faults(unittest.TestCase):
         heal = self.last_event("sensor")
         time.sleep(2)
         r1, r2 = self.rows_after(heal, 1), self.rows_after(heal, 2)
-        self.assertTrue(all(r[11] == 0 for r in r1[2:]), "no latency after the heal")
-        self.assertEqual(r2[-1][10], r2[2][10], "no frame withheld after the heal")
+        self.assertTrue(all(r[11] == 0 for r in r1[self.SLACK:]), "no latency after the heal")
+        self.assertEqual(r2[-1][10], r2[self.SLACK][10], "no frame withheld after the heal")
         self.check(inv.check_answers_after(self.record(), heal, 1))
         with open(os.path.join(self.run_dir, "sensor_faults.txt")) as f:
             self.assertNotIn("latency_ms", f.read())
