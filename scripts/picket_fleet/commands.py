@@ -11,7 +11,7 @@ import sys
 import time
 
 from . import checks, fleet, netns
-from .health import log_size, read_status, sim_time_now, wait_healthy
+from .health import log_size, read_status, sim_time_now, wait_body_released, wait_healthy
 from .runs import (BINARIES, BIN, LIVE, ROOT, RUNS, UserError, binary, current_run, failure_reason,
                    live_records, load_procs, log_event, newest, proc_state, save_procs, send, state_of, stop)
 from .fleet import secure_module
@@ -372,6 +372,8 @@ def cmd_resume(args):
         send(rec, signal.SIGCONT)
         verb = "resumed (SIGCONT)"
     else:
+        # the old process is gone, but the sim refuses a new one for its id until it sees that too
+        wait_body_released(run, args.id)
         rec = fleet.start_robot(run, procs, args.id, argv=rec["argv"])
         verb = f"restarted (pid {rec['pid']}); it took its body over"
     log_event(run, {"t": sim_time_now(run), "fault": "robot_resume", "action": "heal", "robots": [args.id]})

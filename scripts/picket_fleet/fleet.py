@@ -6,7 +6,7 @@ import sys
 import time
 
 from . import netns
-from .health import log_size, sim_time_now, wait_healthy
+from .health import log_size, sim_time_now, wait_body_released, wait_healthy
 from .runs import (BIN, LIVE, UserError, binary, live_records, log_event, newest, save_procs, start_process,
                    state_of, stop)
 
@@ -139,6 +139,7 @@ def restart_robot(run, procs, robot_id):
         while state_of(rec) in LIVE and time.time() < deadline:
             time.sleep(0.02)
     sim = newest(procs, "sim")
+    wait_body_released(run, robot_id)  # the sim refuses a new process while it sees the old one alive
     sim_off = log_size(sim["log"])
     new = start_robot(run, procs, robot_id, argv=rec["argv"])
     why = wait_healthy(run, sim, [sim, new], [robot_id], HEALTH_TIMEOUT_S, sim_log_offset=sim_off)

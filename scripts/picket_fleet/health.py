@@ -60,6 +60,22 @@ def last_frame(run):
     return None
 
 
+BODY_RELEASE_S = 5.0  # a killed process's presence lapses with its 1 s lease; the sim then shows the body offline
+
+
+def wait_body_released(run, robot_id, timeout_s=BODY_RELEASE_S):
+    """waits until the truth record shows robot `robot_id`'s body offline: the sim refuses a new process for
+    an id whose old process it still sees alive (until its lease lapses). True when it does."""
+    deadline = time.time() + timeout_s
+    while time.time() < deadline:
+        f = last_frame(run)
+        row = f["robots"].get(str(robot_id)) if f else None
+        if not row or not row[4]:
+            return True
+        time.sleep(0.05)
+    return False
+
+
 def sim_time_now(run):
     f = last_frame(run)
     return f["t"] if f else None
