@@ -6,6 +6,7 @@ import os
 import re
 import time
 
+from . import invariants
 from .runs import failure_reason, state_of, LIVE
 
 
@@ -38,6 +39,23 @@ class TruthTail:
             if "robots" in rec:
                 out.append(rec)
         return out
+
+
+def record_covering(run, since, span_s, timeout_s=30.0):
+    """the parsed truth record once it holds what the sim published up to `span_s` after event `since`
+    (a faults.jsonl record): its recorder is a process of its own and trails the sim under load, so a
+    check read after a fixed sleep can find its window empty. After `timeout_s` what it holds then."""
+    path = os.path.join(run, "truth.jsonl")
+    deadline = time.time() + max(timeout_s, span_s)
+    while True:
+        try:
+            with open(path) as f:
+                record = invariants.parse_record(f.read())
+        except OSError:
+            record = []
+        if invariants.covered_s(record, since) >= span_s or time.time() >= deadline:
+            return record
+        time.sleep(0.2)
 
 
 def last_frame(run):

@@ -59,6 +59,24 @@ def _with_epochs(frames):
     return out
 
 
+def covered_s(record, since):
+    """how many seconds after event `since` the sim had published the newest frame of `record`: by the sim's
+    own clock (its segment's epoch, from the frames the recorder wrote on time) against the event's unix
+    time; without rx stamps, the sim time the frames after the event span (a restart's jump back not counted)"""
+    frames = [r for _, r in record if "robots" in r]
+    if not frames:
+        return 0.0
+    fr, e = _with_epochs(frames)[-1]
+    if e is not None:
+        return e + fr["wall"] - since["wall"]
+    span, prev = 0.0, None
+    for fr in frames_between(record, since["truth_offset"]):
+        if prev is not None and fr["t"] > prev:
+            span += fr["t"] - prev
+        prev = fr["t"]
+    return span
+
+
 def window(record, start, end=None):
     """the frames the sim published between two events (faults.jsonl records, or byte offsets). With
     events, by the sim's own clock against the events' unix times, so a recorder running behind does

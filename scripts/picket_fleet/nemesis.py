@@ -11,7 +11,7 @@ import time
 import types
 
 from . import faults, fleet, invariants
-from .health import wait_healthy
+from .health import record_covering, wait_healthy
 from .runs import LIVE, UserError, current_run, live_records, load_procs, log_event, newest, state_of
 
 # the fault list: name -> weight (sim restarts are rarer: each restarts the world)
@@ -88,11 +88,11 @@ def one_fault(run, procs, rng, n, out):
     sim = newest(procs, "sim")
     live = [r for r in live_records(procs) if r["kind"] in ("robot", "sim")]
     settle = why or wait_healthy(run, sim, live, fleet.live_robot_ids(procs), 20.0)
-    # the checks need their whole window recorded: 2 s after the heal (and after a new sim's start)
-    since = restart["wall"] if kind == "sim_restart" and restart is not None else heal["wall"]
-    time.sleep(max(0.5, since + invariants.ANSWER_WITHIN_S + 0.5 - time.time()))
-    with open(os.path.join(run, "truth.jsonl")) as f:
-        record = invariants.parse_record(f.read())
+    # the checks need their whole window recorded: 2 s after the heal (5 s after a robot's restart; after a
+    # new sim's start), as the recorder wrote it, however far it trails the sim
+    since = restart if kind == "sim_restart" and restart is not None else heal
+    need_s = (5.0 if kind == "robot_kill" else invariants.ANSWER_WITHIN_S) + 0.5
+    record = record_covering(run, since, need_s)
     wd = meta.get("watchdog_s") or 0.5
     # no brain (killed, paused), no link (partitioned both ways or one way: 'out', the sim's watchdog stops
     # the body; 'in', the robot hears no frames and stops itself): no drive beyond speed x watchdog

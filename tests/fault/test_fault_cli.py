@@ -15,6 +15,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "integration", "fleet"))
 from cli_harness import Cli, faults_lines  # noqa: E402
 from picket_fleet import invariants as inv  # noqa: E402
+from picket_fleet.health import record_covering  # noqa: E402
 
 
 def namespaces_refused():
@@ -63,6 +64,10 @@ class Faults(unittest.TestCase):
         with open(os.path.join(self.run_dir, "truth.jsonl")) as f:
             return inv.parse_record(f.read())
 
+    def settled(self, event, span_s=inv.ANSWER_WITHIN_S + 0.5):
+        """the truth record once the recorder wrote `span_s` past the event (it trails the sim under load)"""
+        return record_covering(self.run_dir, event, span_s)
+
     def last_event(self, fault):
         ev = [f for f in faults_lines(self.run_dir) if f["fault"] == fault]
         self.assertTrue(ev, f"{fault} not in faults.jsonl")
@@ -84,6 +89,7 @@ class Faults(unittest.TestCase):
         self.assertEqual(rc, 0, out)
         ev = self.last_event("loss")
         time.sleep(6)
+        self.settled(ev, 5.5)
         frac = self.answered_fraction(ev["truth_offset"], 1)
         print(f"  30 % loss both ways: robot 1 answered {frac:.2f} of its frames", flush=True)
         self.assertGreater(frac, 0.3)
@@ -98,8 +104,7 @@ class Faults(unittest.TestCase):
         self.assertEqual(rc, 0, out)
         ev = self.last_event("partition")
         heal = self.last_event("network")
-        time.sleep(3)
-        rec = self.record()
+        rec = self.settled(heal)
         print(f"  heal took {heal['heal_s']:.3f} s (every host's rules removed at once)", flush=True)
         self.check(inv.check_cut(rec, ev, heal, robot))
         self.check(inv.check_no_drive(rec, ev, heal, robot, self.meta["watchdog_s"]))
@@ -119,8 +124,7 @@ class Faults(unittest.TestCase):
         rc, out = self.cli("fault", "heal")
         self.assertEqual(rc, 0, out)
         heal = self.last_event("network")
-        time.sleep(3)
-        self.check(inv.check_answers_after(self.record(), heal, 1))
+        self.check(inv.check_answers_after(self.settled(heal), heal, 1))
 
     def test_5_robot_kill_pause_restart(self):
         rc, out = self.cli("fault", "robot", "kill", "2")
@@ -138,7 +142,7 @@ class Faults(unittest.TestCase):
         rc, out = self.cli("resume", "3")
         self.assertEqual(rc, 0, out)
         heal = self.last_event("robot_resume")
-        rec = self.record()
+        rec = self.settled(heal)
         self.check(inv.check_no_drive(rec, ev, heal, 3, self.meta["watchdog_s"]))
         self.check(inv.check_answers_after(rec, heal, 3))
 
@@ -149,15 +153,13 @@ class Faults(unittest.TestCase):
         rc, out = self.cli("fault", "sim", "resume")
         self.assertEqual(rc, 0, out)
         heal = self.last_event("sim_resume")
-        time.sleep(3)
-        rec = self.record()
+        rec = self.settled(heal)
         for rid in (1, 2, 3):
             self.check(inv.check_answers_after(rec, heal, rid))
         rc, out = self.cli("fault", "sim", "restart")
         self.assertEqual(rc, 0, out)
         ev = self.last_event("sim_restart")
-        time.sleep(2.5)
-        rec = self.record()
+        rec = self.settled(ev)
         for rid in (1, 2, 3):
             self.check(inv.check_drives_after_restart(rec, ev, rid))
 
@@ -222,6 +224,7 @@ class Faults(unittest.TestCase):
         self.assertIn("drop 2:50 %", out)
         drop = self.last_event("sensor_drop")
         time.sleep(4)
+        self.settled(drop, 3.5)
         # the truth record is written by its own process and may trail the sim by a few frames: frames sent
         # before the change was applied can still land after the fault log's offset (SLACK rows)
         r1 = self.rows_after(lat, 1)[self.SLACK:]
@@ -242,7 +245,7 @@ class Faults(unittest.TestCase):
         r1, r2 = self.rows_after(heal, 1), self.rows_after(heal, 2)
         self.assertTrue(all(r[11] == 0 for r in r1[self.SLACK:]), "no latency after the heal")
         self.assertEqual(r2[-1][10], r2[self.SLACK][10], "no frame withheld after the heal")
-        self.check(inv.check_answers_after(self.record(), heal, 1))
+        self.check(inv.check_answers_after(self.settled(heal), heal, 1))
         with open(os.path.join(self.run_dir, "sensor_faults.txt")) as f:
             self.assertNotIn("latency_ms", f.read())
 

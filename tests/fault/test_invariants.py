@@ -184,6 +184,22 @@ class Window(unittest.TestCase):
         self.assertEqual(len(got), 10)
         self.assertEqual(got[0]["rx"], 1005)
 
+    def test_covered_counts_what_the_sim_had_published_not_what_arrived(self):
+        # frames every 0.1 s from unix 1000; the recorder on time for frames 0-9, then trailing 0.8 s; the
+        # event at unix 1001.0: the newest frame recorded (t 1.4) was published 0.4 s after it
+        lines = []
+        for i in range(15):
+            fr = frame(0.1 * i, {1: (0, 0, 0, True, i)})
+            fr["wall"], fr["rx"] = 0.1 * i, 1000 + 0.1 * i + (0.8 if i >= 10 else 0.001)
+            lines.append(fr)
+        text, rec = record(lines)
+        event = {"wall": 1001.0, "truth_offset": offset_of(text, 10)}
+        self.assertAlmostEqual(inv.covered_s(rec, event), 0.4, places=2)
+        self.assertEqual(inv.covered_s([], event), 0.0)
+        # without rx stamps: the sim time spanned after the event, a restart's jump back not counted
+        text, bare = record([frame(t, {1: (0, 0, 0, True, 0)}) for t in (4.0, 5.0, 5.5, 6.0, 0.0, 0.5)])
+        self.assertAlmostEqual(inv.covered_s(bare, {"wall": 0, "truth_offset": offset_of(text, 1)}), 1.5)
+
 
 def cut_frame(i, answered, last_frame):
     """frame i (16 Hz) of robot 1 with its answered count and the newest frame it answered"""

@@ -116,6 +116,10 @@ TEST_CASE("robot: forged RGB-D frames from a second participant change nothing a
     auto w = wheels.take(64);
     for (std::size_t i = 0; i < w.size(); ++i) forged_answers += w.info(i).valid_data && w[i].answers_frame == f.frame;
   };
+  // the robot's readers must know both writers first: under load discovery of a new writer takes seconds, and
+  // a forgery the robot never received would prove nothing
+  REQUIRE(forger.wait_for_readers(1, std::chrono::milliseconds(20000)));
+  REQUIRE(forged_sonar.wait_for_readers(1, std::chrono::milliseconds(20000)));
   const long answered_before = answered(obs, 1);
   claims.poll();
   claims.green = 0;
