@@ -1,6 +1,7 @@
 #include "picket/monitor/coverage_metric.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace picket::monitor {
 namespace {
@@ -18,6 +19,9 @@ double mean_of(const CoverageSummary& s, Member member) {
 double CoverageSummary::mean_in_view() const { return mean_of(*this, &IntruderCoverage::in_view_frames); }
 double CoverageSummary::mean_detected() const { return mean_of(*this, &IntruderCoverage::detected_frames); }
 double CoverageSummary::mean_followed() const { return mean_of(*this, &IntruderCoverage::followed_frames); }
+double CoverageSummary::mean_followed_measured() const {
+  return mean_of(*this, &IntruderCoverage::followed_measured_frames);
+}
 
 CoverageMetric::CoverageMetric(const scenario::Scenario& sc, const CoverageSettings& settings)
     : settings_(settings), classes_(sc) {
@@ -55,7 +59,7 @@ void CoverageMetric::add_truth(const TruthFrame& t) {
 void CoverageMetric::add_matched_claim(const ClaimSample& c, const TruthFrame& truth) {
   const AttributedClaim a = attribute_claim(classes_, truth, c, settings_.camera_forward_m);
   auto& list = claims_[c.robot_id];
-  Attributed entry{c.frame, a.target, a.sighted};
+  Attributed entry{c.frame, a.target, a.target && std::isfinite(c.target_distance_m), a.sighted};
   const auto at = std::upper_bound(list.begin(), list.end(), c.frame,
                                    [](std::uint64_t f, const Attributed& x) { return f < x.frame; });
   list.insert(at, std::move(entry));
@@ -74,6 +78,7 @@ void CoverageMetric::settle(const Pending& p, CoverageSummary& into) const {
   ++into.frames;
   std::set<std::string> detected;
   std::set<std::string> followed;
+  std::set<std::string> measured;
   for (const auto& [id, list] : claims_) {
     if (p.offline.contains(id)) continue;
     // this robot's newest claim at or before the frame, if still fresh
@@ -84,8 +89,10 @@ void CoverageMetric::settle(const Pending& p, CoverageSummary& into) const {
     if (c.frame + settings_.claim_stale_frames < p.frame) continue;
     detected.insert(c.sighted.begin(), c.sighted.end());
     if (c.target) followed.insert(*c.target);
+    if (c.target && c.target_measured) measured.insert(*c.target);
   }
   bool all = !names_.empty();
+  bool all_measured = all;
   for (const auto& name : names_) {
     IntruderCoverage& ic = into.intruders[name];
     if (p.in_view.contains(name)) {
@@ -102,8 +109,14 @@ void CoverageMetric::settle(const Pending& p, CoverageSummary& into) const {
     } else {
       all = false;
     }
+    if (measured.contains(name)) {
+      ++ic.followed_measured_frames;
+    } else {
+      all_measured = false;
+    }
   }
   if (all) ++into.all_followed_frames;
+  if (all_measured) ++into.all_followed_measured_frames;
 }
 
 CoverageSummary CoverageMetric::summary() const {
@@ -128,10 +141,12 @@ void CoverageMetric::to_json(nlohmann::json& out) const {
   for (const auto& [name, c] : s.intruders) {
     nlohmann::json o = {{"in_view_frames", c.in_view_frames},
                         {"detected_frames", c.detected_frames},
-                        {"followed_frames", c.followed_frames}};
+                        {"followed_frames", c.followed_frames},
+                        {"followed_measured_frames", c.followed_measured_frames}};
     put(o, "in_view", s.fraction(c.in_view_frames));
     put(o, "detected", s.fraction(c.detected_frames));
     put(o, "followed", s.fraction(c.followed_frames));
+    put(o, "followed_measured", s.fraction(c.followed_measured_frames));
     put_opt(o, "first_in_view_s", c.first_in_view_s);
     put_opt(o, "first_detected_s", c.first_detected_s);
     put_opt(o, "first_followed_s", c.first_followed_s);
@@ -143,9 +158,14 @@ void CoverageMetric::to_json(nlohmann::json& out) const {
   put(mean, "in_view", s.mean_in_view());
   put(mean, "detected", s.mean_detected());
   put(mean, "followed", s.mean_followed());
+  put(mean, "followed_measured", s.mean_followed_measured());
   cov["means"] = mean;
   put(cov, "all_followed", s.all_followed());
   cov["all_followed_frames"] = s.all_followed_frames;
+  put(cov, "all_followed_measured", s.all_followed_measured());
+  cov["all_followed_measured_frames"] = s.all_followed_measured_frames;
+  cov["followed_measured_is"] = "followed by a claim that measured its target's distance (depth reading), not "
+                                "only its bearing (driving toward it from beyond depth range)";
   out["first_detection_s"] = first_detected;
 }
 

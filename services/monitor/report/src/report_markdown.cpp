@@ -95,6 +95,8 @@ void section_summary(std::ostringstream& o, const RunSummary& s, const RunMetric
   o << "| followed (mean fraction of frames some live robot follows each intruder, by body) | "
     << pct(cov.mean_followed()) << " |\n";
   o << "| all followed (fraction of frames every intruder is followed at once) | " << pct(cov.all_followed()) << " |\n";
+  o << "| all followed, each at a measured distance (not only driven toward from beyond depth range) | "
+    << pct(cov.all_followed_measured()) << " |\n";
   o << "| in view (truth pixels: mean fraction of frames some camera shows each intruder) | " << pct(s.coverage_mean)
     << " |\n";
   o << "| wedged robots (moved < 0.3 m in 10 s, online, not at a standoff) | "
@@ -343,23 +345,27 @@ void section_coverage(std::ostringstream& o, const RunSummary& s, const RunMetri
   o << "Per intruder body, the fraction of truth frames in which: *in view* - some robot's camera image holds at "
        "least " << m.config().min_visible_pixels << " of its pixels (truth, what the renderer drew, whether or not "
        "a robot noticed); *detected* - some live robot's current claim has a sighting matched to that body; "
-       "*followed* - some live robot's current claim has that body as its target. Sightings and targets are "
+       "*followed* - some live robot's current claim has that body as its target (*measured*: with a depth "
+       "reading of it, not only a bearing: a robot driving toward an intruder seen beyond depth range names it "
+       "with its bearing alone). Sightings and targets are "
        "matched to bodies by geometry (bearing and depth from the robot's true pose), not by colour name. "
        "*All followed*: every intruder followed at once. The thesis leaves \"each intruder followed by at least "
        "one robot\" open; this is that measure.\n\n";
-  o << "| intruder | in view (truth) | detected | followed | first in view (s) | first detection (s) | first followed (s) "
-       "| starts moving (s) | path (m) |\n|---|---|---|---|---|---|---|---|---|\n";
+  o << "| intruder | in view (truth) | detected | followed | followed, measured | first in view (s) | first detection "
+       "(s) | first followed (s) | starts moving (s) | path (m) |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [name, c] : cov.intruders) {
     const auto i = s.intruders.find(name);
     o << "| " << name << " | " << pct(cov.fraction(c.in_view_frames)) << " | " << pct(cov.fraction(c.detected_frames))
-      << " | " << pct(cov.fraction(c.followed_frames)) << " | " << num(c.first_in_view_s, 1) << " | "
+      << " | " << pct(cov.fraction(c.followed_frames)) << " | " << pct(cov.fraction(c.followed_measured_frames))
+      << " | " << num(c.first_in_view_s, 1) << " | "
       << num(c.first_detected_s, 1) << " | " << num(c.first_followed_s, 1) << " | "
       << (i != s.intruders.end() ? num(i->second.moving_since_s, 1) : "-") << " | "
       << (i != s.intruders.end() ? num(i->second.path_m) : "-") << " |\n";
   }
   o << "| mean | " << pct(cov.mean_in_view()) << " | " << pct(cov.mean_detected()) << " | " << pct(cov.mean_followed())
-    << " | | | | | |\n\n";
-  o << "All followed: " << pct(cov.all_followed()) << " of " << cov.frames << " frames.\n\n";
+    << " | " << pct(cov.mean_followed_measured()) << " | | | | | |\n\n";
+  o << "All followed: " << pct(cov.all_followed()) << " of " << cov.frames << " frames; each at a measured distance: "
+    << pct(cov.all_followed_measured()) << ".\n\n";
   o << plot_if(ctx, "coverage.png", "coverage over time");
 }
 

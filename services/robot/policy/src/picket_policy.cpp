@@ -293,7 +293,20 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
     for (std::size_t k = 0; k < tracks.size(); ++k) known.push_back({tracks[k].colour, targets[k]});
     const WorldPoint camera{pose.x_m + pursuit.camera_forward_m * std::cos(pose.yaw_rad),
                             pose.y_m + pursuit.camera_forward_m * std::sin(pose.yaw_rad)};
-    if (auto pick = far_blob_to_approach(far_blobs, camera, pose.yaw_rad, known, params_.far_blob)) {
+    // teammates driving toward far blobs: their claims name the blob with a bearing and no distance
+    std::vector<FarClaim> far_claims;
+    for (const PeerClaim& c : peers) {
+      if (!c.has_pose || !c.active || c.target.empty() || std::isfinite(c.target_distance_m) ||
+          !std::isfinite(c.target_bearing_rad)) {
+        continue;
+      }
+      far_claims.push_back({c.robot_id, c.target,
+                            {c.x_m + pursuit.camera_forward_m * std::cos(c.yaw_rad),
+                             c.y_m + pursuit.camera_forward_m * std::sin(c.yaw_rad)},
+                            c.yaw_rad + c.target_bearing_rad});
+    }
+    if (auto pick = far_blob_to_approach(far_blobs, camera, pose.yaw_rad, known, params_.far_blob, self_id_,
+                                         far_claims)) {
       far_heading = far_blobs[*pick].bearing_rad;
       far_lead_ = FarLead{far_blobs[*pick].colour, wrap_angle(pose.yaw_rad + far_blobs[*pick].bearing_rad),
                           far_blobs[*pick].half_width_rad, now};
@@ -304,7 +317,8 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
       // makes a takeover fast; only a blob in view is worth leaving it for).
       const FarBlob remembered{far_lead_->colour, wrap_angle(far_lead_->world_bearing_rad - pose.yaw_rad),
                                far_lead_->half_width_rad, 0};
-      if (far_blob_explained(remembered, camera, pose.yaw_rad, known, params_.far_blob)) {
+      if (far_blob_explained(remembered, camera, pose.yaw_rad, known, params_.far_blob) ||
+          far_blob_yielded(remembered, camera, pose.yaw_rad, self_id_, far_claims, params_.far_blob)) {
         far_lead_.reset();
       } else {
         far_heading = remembered.bearing_rad;
@@ -391,8 +405,12 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
       lost_side_ = bearings[*near] >= 0.0 ? 1.0 : -1.0;
       pursue(bearings[*near], *out.sightings[*near].distance_m, nullptr);
     } else if (has_pose && far_heading) {
+      // on the way to follow it: the claim names it (bearing, no distance: beyond depth range), so
+      // teammates that see it too leave it to the nearer of us and the fleet spreads over the intruders
       goal = {*far_heading, pursuit.search_speed_m_s};
       mode = Mode::kSearch;
+      out.target = far_lead_->colour;
+      out.target_bearing_rad = *far_heading;
     } else if (far && !has_pose) {
       goal = {bearings[*far], pursuit.search_speed_m_s};
       mode = Mode::kSearch;

@@ -186,13 +186,20 @@ constexpr std::array<Key<WatchConfig>, 7> kWatchKeys{{
     {"speed_m_s", &WatchConfig::speed_m_s, above(0.0), "driving to the stand, m/s"},
 }};
 
-constexpr std::array<Key<FarBlobConfig>, 3> kFarBlobKeys{{
+constexpr std::array<Key<FarBlobConfig>, 8> kFarBlobKeys{{
     {"bearing_tolerance_rad", &FarBlobConfig::bearing_tolerance_rad, within(0.0, 1.5),
      "a track this far off a far blob's bearing (beyond its width) explains it, rad"},
     {"position_error_m", &FarBlobConfig::position_error_m, at_least(0.0),
      "a track's position error, widening the angle for nearer tracks, m"},
     {"memory_s", &FarBlobConfig::memory_s, at_least(0.0),
      "an unexplained far blob out of view is still driven toward this long, s"},
+    {"ray_min_m", &FarBlobConfig::ray_min_m, at_least(0.0),
+     "two robots' rays at one far blob meet at least this far ahead of both, m"},
+    {"ray_max_m", &FarBlobConfig::ray_max_m, at_least(0.0), "and at most this far, m"},
+    {"parallel_rad", &FarBlobConfig::parallel_rad, within(0.0, 0.5),
+     "rays closer than this in angle run side by side (one blob when within lane_m), rad"},
+    {"lane_m", &FarBlobConfig::lane_m, at_least(0.0), "side-by-side rays this close sideways are one blob, m"},
+    {"tie_m", &FarBlobConfig::tie_m, at_least(0.0), "nearer a far blob by less than this: the lower id keeps it, m"},
 }};
 
 constexpr std::array<std::string_view, 10> kPicketSections{"pursuit", "blobs",  "depth",      "planner", "escape",
@@ -383,6 +390,11 @@ void validate_picket(const PicketParams& p) {
   if (p.watch.leave_m < p.watch.arrive_m) {
     throw PolicyConfigError("picket.watch.leave_m", "= " + text(p.watch.leave_m) + ": must be >= picket.watch.arrive_m " +
                                                         text(p.watch.arrive_m));
+  }
+  if (p.far_blob.ray_max_m <= p.far_blob.ray_min_m) {
+    throw PolicyConfigError("picket.far_blob.ray_max_m", "= " + text(p.far_blob.ray_max_m) +
+                                                             ": must be > picket.far_blob.ray_min_m " +
+                                                             text(p.far_blob.ray_min_m));
   }
   if (p.watch.max_distance_m < p.watch.distance_m) {
     throw PolicyConfigError("picket.watch.max_distance_m", "= " + text(p.watch.max_distance_m) +

@@ -79,3 +79,61 @@ TEST_CASE("far blob: the largest unexplained blob is approached; none when every
 }
 
 }  // namespace picket::robot
+
+namespace picket::robot {
+
+TEST_CASE("far blob: of two robots whose rays meet at one far blob, the nearer keeps it and the other yields",
+          "[coordination]") {
+  const FarBlobConfig config;
+  // the blob at (14, 0); robot 1's camera at (0, 0), robot 2's at (4, 6): both far beyond 8 m depth range
+  const WorldPoint c1{0.0, 0.0};
+  const WorldPoint c2{4.0, 6.0};
+  const double b1 = std::atan2(0.0, 14.0);
+  const double b2 = std::atan2(0.0 - 6.0, 14.0 - 4.0);
+  const FarBlob seen_by_1{"green", b1, 0.02, 100};
+  const FarBlob seen_by_2{"green", b2, 0.02, 100};
+  const std::vector<FarClaim> claim_of_1{{1, "green", c1, b1}};
+  const std::vector<FarClaim> claim_of_2{{2, "green", c2, b2}};
+  // robot 2 is nearer (11.7 m vs 14 m): robot 1 yields, robot 2 keeps it
+  CHECK(far_blob_yielded(seen_by_1, c1, 0.0, 1, claim_of_2, config));
+  CHECK_FALSE(far_blob_yielded(seen_by_2, c2, 0.0, 2, claim_of_1, config));
+  // another colour, or a ray that meets mine behind me or beyond ray_max_m: not the same blob
+  const std::vector<FarClaim> blue{{2, "blue", c2, b2}};
+  CHECK_FALSE(far_blob_yielded(seen_by_1, c1, 0.0, 1, blue, config));
+  // toward (-10, 0): it meets my ray 10 m behind me
+  const std::vector<FarClaim> away{{2, "green", c2, std::atan2(-6.0, -14.0)}};
+  CHECK_FALSE(far_blob_yielded(seen_by_1, c1, 0.0, 1, away, config));
+  // a claim of its own is never a reason to yield
+  CHECK_FALSE(far_blob_yielded(seen_by_1, c1, 0.0, 1, claim_of_1, config));
+  // far_blob_to_approach skips the yielded blob and takes the next one
+  const std::vector<FarBlob> blobs{seen_by_1, {"blue", 0.3, 0.02, 50}};
+  const auto pick = far_blob_to_approach(blobs, c1, 0.0, {}, config, 1, claim_of_2);
+  REQUIRE(pick);
+  CHECK(*pick == 1);
+}
+
+TEST_CASE("far blob: side-by-side rays are one blob, the robot farther along keeps it; a tie goes to the lower id",
+          "[coordination]") {
+  const FarBlobConfig config;
+  const WorldPoint me{0.0, 0.0};
+  const FarBlob ahead{"green", 0.0, 0.02, 100};
+  // a teammate 3 m ahead of me on a parallel ray 0.8 m to the side: it is nearer
+  const std::vector<FarClaim> in_front{{5, "green", {3.0, 0.8}, 0.0}};
+  CHECK(far_blob_yielded(ahead, me, 0.0, 7, in_front, config));
+  // 3 m behind me: I keep it
+  const std::vector<FarClaim> behind{{5, "green", {-3.0, 0.8}, 0.0}};
+  CHECK_FALSE(far_blob_yielded(ahead, me, 0.0, 7, behind, config));
+  // 3 m to the side (beyond lane_m): another blob
+  const std::vector<FarClaim> beside{{5, "green", {3.0, 3.0}, 0.0}};
+  CHECK_FALSE(far_blob_yielded(ahead, me, 0.0, 7, beside, config));
+  // level with me: the lower id keeps it, whichever robot applies the rule
+  const std::vector<FarClaim> level_low{{5, "green", {0.2, 0.5}, 0.0}};
+  const std::vector<FarClaim> level_high{{9, "green", {0.2, 0.5}, 0.0}};
+  CHECK(far_blob_yielded(ahead, me, 0.0, 7, level_low, config));
+  CHECK_FALSE(far_blob_yielded(ahead, me, 0.0, 7, level_high, config));
+  // not a number anywhere: no reason to yield
+  const std::vector<FarClaim> nan_claim{{5, "green", {std::nan(""), 0.0}, 0.0}};
+  CHECK_FALSE(far_blob_yielded(ahead, me, 0.0, 7, nan_claim, config));
+}
+
+}  // namespace picket::robot

@@ -314,7 +314,13 @@ TEST_CASE("picket: a robot without a follower's role approaches a far blob no kn
       REQUIRE(r3.tracks().size() == 1);  // blue only: green has no position yet
       CHECK(r3.role().backup == (followers == 2));
       CHECK(d.mode == Mode::kSearch);
-      CHECK_FALSE(d.target.has_value());  // not claimed: nobody takes it for followed
+      // claimed by colour and bearing, with no distance (beyond depth range): teammates that see it
+      // too leave it to the nearer robot
+      REQUIRE(d.target.has_value());
+      CHECK(*d.target == "green");
+      CHECK_FALSE(d.target_distance_m.has_value());
+      REQUIRE(d.target_bearing_rad.has_value());
+      CHECK(*d.target_bearing_rad * gy > 0.0);
       CHECK(turn_of(d) * gy > 0.3);       // toward the blob's side
     }
   }

@@ -1,7 +1,9 @@
 // coverage as CMOMMT means it, per intruder and mean: in_view (truth pixels in some camera), detected
 // (some live robot's current claim has a sighting attributed to that body), followed (some live
 // robot's current claim has that body as its target) and all_followed (every intruder followed at
-// once). A frame is settled a few frames after its truth, when the claims deciding on it are in.
+// once); followed_measured and all_followed_measured count only targets the claim measured (a depth
+// reading: within the camera's range), not those a robot drives toward from beyond it (bearing only).
+// A frame is settled a few frames after its truth, when the claims deciding on it are in.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +30,7 @@ struct IntruderCoverage {
   std::size_t in_view_frames{0};
   std::size_t detected_frames{0};
   std::size_t followed_frames{0};
+  std::size_t followed_measured_frames{0};  // followed by a claim with a measured distance
   std::optional<double> first_in_view_s;   // first frame with truth pixels
   std::optional<double> first_detected_s;  // first frame some robot's claim saw it
   std::optional<double> first_followed_s;  // first frame some robot claimed it
@@ -36,13 +39,16 @@ struct IntruderCoverage {
 struct CoverageSummary {
   std::size_t frames{0};                             // frames counted
   std::size_t all_followed_frames{0};                // frames with every intruder followed
+  std::size_t all_followed_measured_frames{0};       // ... each by a claim with a measured distance
   std::map<std::string, IntruderCoverage> intruders;  // per intruder body
   double fraction(std::size_t n) const { return frames == 0 ? kNaN : static_cast<double>(n) / static_cast<double>(frames); }
   // mean over intruders of in_view / detected / followed fractions (NaN without intruders or frames)
   double mean_in_view() const;
   double mean_detected() const;
   double mean_followed() const;
+  double mean_followed_measured() const;
   double all_followed() const { return fraction(all_followed_frames); }
+  double all_followed_measured() const { return fraction(all_followed_measured_frames); }
 };
 
 class CoverageMetric : public Metric {
@@ -67,6 +73,7 @@ class CoverageMetric : public Metric {
   struct Attributed {
     std::uint64_t frame{0};
     std::optional<std::string> target;
+    bool target_measured{false};  // the claim measured its target's distance
     std::vector<std::string> sighted;
   };
   void settle(const Pending& p, CoverageSummary& into) const;
