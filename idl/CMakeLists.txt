@@ -15,3 +15,6 @@ picket_add_flags(picket_wire)
 # the loopback config every script and test uses
 set(PICKET_DDS_CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml CACHE INTERNAL "")
 target_compile_definitions(picket_wire PRIVATE PICKET_DDS_CONFIG_PATH="${PICKET_DDS_CONFIG_FILE}")
+
+# ROS 2 message types for the ROS 2 bridge (and a recorder)
+add_subdirectory(ros2)
