@@ -1,0 +1,591 @@
+// the bridge's loop: sim frames and truth in (fleet side), ROS 2 samples out (ROS side); with --drive,
+// cmd_vel in (ROS side) and robot N's wheel commands out (fleet side), one answering each of its frames
+#include "picket/ros2_bridge/bridge.hpp"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "picket/ros2/types.hpp"
+#include "picket/ros2_bridge/convert.hpp"
+#include "picket/scenario/scenario.hpp"
+#include "picket/wire/participant.hpp"
+#include "picket/wire/sample.hpp"
+
+namespace picket::ros2_bridge {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+constexpr std::size_t kSonars = 8;
+// the frame names the bridge publishes in
+constexpr std::string_view kWorldFrame = "world";
+constexpr std::string_view kBaseFrame = "base_link";
+constexpr std::string_view kCameraFrame = "camera_optical_frame";
+// what a picket-robot-like process announces as its "policy" on fleet/robots when the bridge drives it
+constexpr const char* kDrivePolicy = "ros2-cmd_vel";
+// the distortion model of an ideal pinhole (all five coefficients zero)
+constexpr const char* kDistortionModel = "plumb_bob";
+const std::array<double, 5> kNoDistortion{};
+// ROS-side writers keep only the newest sample of a topic: a slow subscriber gets the newest, never a
+// backlog; tf carries every robot in one message per truth frame
+constexpr std::int32_t kRosDepth = 1;
+
+std::uint64_t new_session() {
+  std::random_device rd;
+  const std::uint64_t s = (static_cast<std::uint64_t>(rd()) << 32) ^ rd() ^ static_cast<std::uint64_t>(::getpid());
+  return s == 0 ? 1 : s;
+}
+
+// The QoS of every ROS-facing writer: reliable (a ROS default subscriber, reliable, matches only a
+// reliable writer; a sensor-data one, best effort, matches it too), volatile (both subscribers are),
+// keep-last-1 and a zero blocking time, so a slow or stuck subscriber costs a failed (counted) write,
+// never a blocked bridge.
+wire::Qos ros_writer_qos() {
+  wire::Qos q;
+  dds_qset_reliability(q.get(), DDS_RELIABILITY_RELIABLE, 0);
+  dds_qset_durability(q.get(), DDS_DURABILITY_VOLATILE);
+  dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, kRosDepth);
+  return q;
+}
+// cmd_vel's reader: best effort, so it matches every publisher (a reliable reader never sees a best-effort
+// writer, as teleop tools set up with sensor-data QoS are); newest Twist wins
+wire::Qos ros_cmd_vel_qos() {
+  wire::Qos q;
+  dds_qset_reliability(q.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
+  dds_qset_durability(q.get(), DDS_DURABILITY_VOLATILE);
+  dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
+  return q;
+}
+
+// a writer on the ROS side (its own QoS, not one of picket's profiles); write() never throws
+template <class T>
+class RosWriter : public wire::Entity {
+ public:
+  RosWriter(dds_entity_t participant, const std::string& topic) : name_(topic) {
+    const wire::Qos qos = ros_writer_qos();
+    topic_ = wire::Entity(wire::check(
+        dds_create_topic(participant, wire::TypeSupport<T>::descriptor(), topic.c_str(), qos.get(), nullptr),
+        "dds_create_topic", topic));
+    handle_ = wire::check(dds_create_writer(participant, topic_.handle(), qos.get(), nullptr), "dds_create_writer",
+                          topic);
+  }
+  bool write(const T& sample) noexcept {
+    if (dds_write(handle_, &sample) < 0) {
+      ++failed_;
+      return false;
+    }
+    ++written_;
+    return true;
+  }
+  std::uint64_t written() const { return written_; }
+  std::uint64_t failed() const { return failed_; }
+
+ private:
+  std::string name_;
+  wire::Entity topic_;
+  std::uint64_t written_{0};
+  std::uint64_t failed_{0};
+};
+
+ros2::Header header(std::int64_t t_ns, const std::string& frame) {
+  const Stamp s = stamp_from_ns(t_ns);
+  ros2::Header h{};
+  h.stamp.sec = s.sec;
+  h.stamp.nanosec = s.nanosec;
+  h.frame_id = wire::borrow(frame);
+  return h;
+}
+
+// one robot's readers on the fleet side and writers on the ROS side
+struct RobotBridge {
+  RobotBridge(const wire::Participant& fleet, dds_entity_t ros, std::uint32_t robot_id)
+      : id(robot_id),
+        base_frame(robot_name(id, kBaseFrame)),
+        camera_frame(robot_name(id, kCameraFrame)),
+        sonar(fleet, wire::sonar_topic(id), wire::Profile::kSensor),
+        rgbd(fleet, wire::rgbd_topic(id), wire::Profile::kSensor),
+        image(ros, dds_topic(robot_name(id, "camera/image_raw"))),
+        info(ros, dds_topic(robot_name(id, "camera/camera_info"))),
+        depth(ros, dds_topic(robot_name(id, "camera/depth/image_raw"))),
+        depth_info(ros, dds_topic(robot_name(id, "camera/depth/camera_info"))),
+        odom(ros, dds_topic(robot_name(id, "odom"))) {
+    for (std::size_t i = 0; i < kSonars; ++i) {
+      sonar_frames.push_back(robot_name(id, sonar_name(i)));
+      ranges.push_back(std::make_unique<RosWriter<ros2::Range>>(ros, dds_topic(robot_name(id, "sonar/" + sonar_name(i)))));
+    }
+  }
+  std::uint64_t failed_writes() const {
+    std::uint64_t n = image.failed() + info.failed() + depth.failed() + depth_info.failed() + odom.failed();
+    for (const auto& r : ranges) n += r->failed();
+    return n;
+  }
+
+  std::uint32_t id;
+  std::string base_frame;
+  std::string camera_frame;
+  std::vector<std::string> sonar_frames;
+  wire::Reader<picket_msg_SonarScan> sonar;
+  wire::Reader<picket_msg_RgbdFrame> rgbd;
+  std::vector<std::unique_ptr<RosWriter<ros2::Range>>> ranges;
+  RosWriter<ros2::Image> image;
+  RosWriter<ros2::CameraInfo> info;
+  RosWriter<ros2::Image> depth;
+  RosWriter<ros2::CameraInfo> depth_info;
+  RosWriter<ros2::Odometry> odom;
+  std::uint64_t scans{0};
+  std::uint64_t frames{0};
+  std::uint64_t malformed{0};  // RGB-D frames whose buffers do not match their size: not published
+};
+
+// why a fleet-side sample was not bridged
+enum class FleetRefusal : std::uint8_t { kNotTheSim, kBeforeSim, kUnknownWriter };
+constexpr std::size_t kFleetRefusalCount = 3;
+const char* fleet_refusal_name(FleetRefusal r) {
+  switch (r) {
+    case FleetRefusal::kNotTheSim: return "not_the_sim";
+    case FleetRefusal::kBeforeSim: return "before_sim";
+    case FleetRefusal::kUnknownWriter: return "unknown_writer";
+  }
+  return "?";
+}
+
+// creates the ROS-side domain with its own (untagged, loopback) config, then its participant
+dds_entity_t create_ros_domain(dds_domainid_t domain, const std::string& config) {
+  const dds_entity_t d = dds_create_domain(domain, config.c_str());
+  if (d < 0) {
+    throw std::runtime_error("could not create the ROS-side DDS domain " + std::to_string(domain) + " with config '" +
+                             config + "': " + wire::return_code_name(d) +
+                             (d == DDS_RETCODE_PRECONDITION_NOT_MET ? " (that domain is in use in this process)" : ""));
+  }
+  return d;
+}
+}  // namespace
+
+struct Bridge::Impl {
+  Impl(BridgeOptions opt, wire::ShutdownSignal& stop)
+      : options(std::move(opt)),
+        shutdown(stop),
+        fleet(options.fleet_domain),
+        ros_domain(create_ros_domain(options.ros_domain, options.ros_config)),
+        ros(wire::check(dds_create_participant(options.ros_domain, nullptr, nullptr), "dds_create_participant",
+                        "ROS domain " + std::to_string(options.ros_domain))),
+        waitset(wire::check(dds_create_waitset(DDS_CYCLONEDDS_HANDLE), "dds_create_waitset", "bridge")),
+        truth(fleet, std::string(wire::kSimTruthTopic), wire::Profile::kTruth),
+        events(fleet, std::string(wire::kSimEventsTopic), wire::Profile::kEvent),
+        tf(ros.handle(), dds_topic("tf")),
+        clock(ros.handle(), dds_topic("clock")) {
+    truth.attach_to(waitset.handle());
+    events.attach_to(waitset.handle());
+    shutdown.attach(fleet.handle(), waitset.handle());
+    if (options.drive) {
+      session = new_session();
+      presence_reader.emplace(fleet, std::string(wire::kFleetRobotsTopic), wire::Profile::kPresence);
+      presence_writer.emplace(fleet, std::string(wire::kFleetRobotsTopic), wire::Profile::kPresence);
+      wheels.emplace(fleet, wire::wheels_topic(*options.drive), wire::Profile::kCommand);
+      const std::string topic = dds_topic(robot_name(*options.drive, "cmd_vel"));
+      const wire::Qos q = ros_cmd_vel_qos();
+      cmd_vel_topic = wire::Entity(wire::check(
+          dds_create_topic(ros.handle(), wire::TypeSupport<ros2::Twist>::descriptor(), topic.c_str(), q.get(), nullptr),
+          "dds_create_topic", topic));
+      cmd_vel = wire::Entity(
+          wire::check(dds_create_reader(ros.handle(), cmd_vel_topic.handle(), q.get(), nullptr), "dds_create_reader", topic));
+      cmd_vel_cond = wire::Entity(
+          wire::check(dds_create_readcondition(cmd_vel.handle(), DDS_ANY_STATE), "dds_create_readcondition", topic));
+      wire::check(dds_waitset_attach(waitset.handle(), cmd_vel_cond.handle(), 0), "dds_waitset_attach", topic);
+      robot(*options.drive);  // its frames are answered from the first one on
+    }
+  }
+
+  // the bridge of robot `id`, created when first seen
+  RobotBridge& robot(std::uint32_t id) {
+    auto it = robots.find(id);
+    if (it != robots.end()) return *it->second;
+    auto r = std::make_unique<RobotBridge>(fleet, ros.handle(), id);
+    r->sonar.attach_to(waitset.handle());
+    r->rgbd.attach_to(waitset.handle());
+    spdlog::info("robot {}: bridging to rt/{}/...", id, robot_name(id, "").substr(0, robot_name(id, "").size() - 1));
+    return *robots.emplace(id, std::move(r)).first->second;
+  }
+
+  // ---- identity: frames and truth count only from the sim (the participant writing sim/truth)
+  template <class T>
+  std::optional<wire::Guid> sender_of(const wire::Reader<T>& reader, const dds_sample_info_t& info) const {
+    const auto who = reader.publication_identity(info.publication_handle);
+    if (!who) return std::nullopt;
+    return who->participant;
+  }
+  bool sim_alive() const {
+    if (!sim) return false;
+    for (dds_instance_handle_t h : truth.matched_publications()) {
+      if (auto who = truth.publication_identity(h); who && who->participant == *sim) return true;
+    }
+    return false;
+  }
+  template <class T>
+  bool from_sim(const wire::Reader<T>& reader, const dds_sample_info_t& info) {
+    const auto sender = sender_of(reader, info);
+    std::optional<FleetRefusal> why;
+    if (!sender) {
+      why = FleetRefusal::kUnknownWriter;
+    } else if (!sim) {
+      why = FleetRefusal::kBeforeSim;
+    } else if (*sender != *sim) {
+      why = FleetRefusal::kNotTheSim;
+    }
+    if (!why) return true;
+    ++fleet_refused[static_cast<std::size_t>(*why)];
+    if (wall_s() - refusal_logged_s >= options.report_period_s) {
+      refusal_logged_s = wall_s();
+      spdlog::warn("refused a sample on {} ({}; from participant {}): only the simulator's are bridged",
+                   reader.topic_name(), fleet_refusal_name(*why), sender ? wire::guid_text(*sender) : "unknown");
+    }
+    return false;
+  }
+
+  // ---- ground truth: odometry per robot, one tf message, the clock
+  void take_truth() {
+    auto samples = truth.take(256);
+    std::optional<std::size_t> newest;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (!samples.info(i).valid_data) continue;
+      const auto sender = sender_of(truth, samples.info(i));
+      if (sender && (!sim || (*sender != *sim && !sim_alive()))) {
+        spdlog::info("{} the simulator participant {}", sim ? "following a new" : "following", wire::guid_text(*sender));
+        sim = sender;
+      }
+      if (!from_sim(truth, samples.info(i))) continue;
+      if (!newest || samples[i].frame >= samples[*newest].frame) newest = i;
+    }
+    if (!newest) return;
+    const picket_msg_WorldTruth& w = samples[*newest];
+    for (const picket_msg_RobotTruth& r : wire::view(w.robots)) robot(r.robot_id);
+    std::vector<std::string> child_frames;
+    std::vector<ros2::TransformStamped> tfs;
+    const auto bodies = wire::view(w.bodies);
+    child_frames.reserve(bodies.size());
+    tfs.reserve(bodies.size());
+    const std::string world_frame(kWorldFrame);
+    for (const picket_msg_BodyTruth& b : bodies) {
+      if (b.kind != picket_msg_BODY_ROBOT && b.kind != picket_msg_BODY_INTRUDER) continue;
+      if (!std::isfinite(b.x_m) || !std::isfinite(b.y_m) || !std::isfinite(b.yaw_rad)) continue;
+      const Quat q = yaw_quaternion(b.yaw_rad);
+      child_frames.push_back(b.kind == picket_msg_BODY_ROBOT ? robot_name(b.robot_id, kBaseFrame)
+                                                              : std::string(wire::view(b.name)) + "/" +
+                                                                    std::string(kBaseFrame));
+      ros2::TransformStamped t{};
+      t.header = header(w.sim_time_ns, world_frame);
+      t.transform.translation = {b.x_m, b.y_m, 0.0};
+      t.transform.rotation = {q.x, q.y, q.z, q.w};
+      tfs.push_back(t);
+      if (b.kind != picket_msg_BODY_ROBOT) continue;
+      RobotBridge& rb = robot(b.robot_id);
+      ros2::Odometry o{};
+      o.header = header(w.sim_time_ns, world_frame);
+      o.child_frame_id = wire::borrow(rb.base_frame);
+      o.pose.pose.position = {b.x_m, b.y_m, 0.0};
+      o.pose.pose.orientation = {q.x, q.y, q.z, q.w};
+      const BodyVelocity v = body_velocity(b.vx_m_s, b.vy_m_s, b.yaw_rad);
+      o.twist.twist.linear = {v.forward_m_s, v.left_m_s, 0.0};
+      o.twist.twist.angular = {0.0, 0.0, b.yaw_rate_rad_s};
+      rb.odom.write(o);  // ground truth: covariances stay zero
+    }
+    for (std::size_t i = 0; i < tfs.size(); ++i) tfs[i].child_frame_id = wire::borrow(child_frames[i]);
+    ros2::TFMessage m{};
+    m.transforms = wire::borrow_seq(std::span<const ros2::TransformStamped>(tfs.data(), tfs.size()));
+    if (!tfs.empty()) tf.write(m);
+    ros2::Clock c{};
+    const Stamp s = stamp_from_ns(w.sim_time_ns);
+    c.clock.sec = s.sec;
+    c.clock.nanosec = s.nanosec;
+    clock.write(c);
+  }
+
+  // ---- sensors
+  void take_sonar(RobotBridge& rb) {
+    auto samples = rb.sonar.take();
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (!samples.info(i).valid_data || !from_sim(rb.sonar, samples.info(i))) continue;
+      const picket_msg_SonarScan& s = samples[i];
+      if (options.drive && rb.id == *options.drive) answer(s.frame);
+      for (std::size_t k = 0; k < kSonars; ++k) {
+        ros2::Range r{};
+        r.header = header(s.sim_time_ns, rb.sonar_frames[k]);
+        r.radiation_type = sensor_msgs_msg_Range_Constants_ULTRASOUND;
+        r.field_of_view = static_cast<float>(2.0 * sonar_settings.cone_half_angle_deg * M_PI / 180.0);
+        r.min_range = static_cast<float>(sonar_settings.min_range_m);
+        r.max_range = static_cast<float>(sonar_settings.max_range_m);
+        r.range = ros_range(s.range_m[k]);
+        rb.ranges[k]->write(r);
+      }
+      ++rb.scans;
+    }
+  }
+
+  void take_rgbd(RobotBridge& rb) {
+    auto samples = rb.rgbd.take();
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (!samples.info(i).valid_data || !from_sim(rb.rgbd, samples.info(i))) continue;
+      const picket_msg_RgbdFrame& f = samples[i];
+      const Pinhole p{f.intrinsics.width_px, f.intrinsics.height_px, f.intrinsics.fx_px,
+                      f.intrinsics.fy_px,    f.intrinsics.cx_px,     f.intrinsics.cy_px};
+      const std::size_t n = static_cast<std::size_t>(p.width_px) * p.height_px;
+      const auto rgb = wire::view(f.color);
+      const auto depth_mm = wire::view(f.depth_mm);
+      if (!valid_pinhole(p) || rgb.size() != 3 * n || depth_mm.size() != n) {
+        ++rb.malformed;
+        continue;
+      }
+      ros2::CameraInfo ci{};
+      ci.header = header(f.sim_time_ns, rb.camera_frame);
+      ci.height = p.height_px;
+      ci.width = p.width_px;
+      ci.distortion_model = const_cast<char*>(kDistortionModel);  // only read by dds_write
+      ci.d = wire::borrow_seq(std::span<const double>(kNoDistortion.data(), kNoDistortion.size()));
+      const auto k = camera_k(p);
+      const auto r = identity_r();
+      const auto pr = camera_p(p);
+      std::copy(k.begin(), k.end(), ci.k);
+      std::copy(r.begin(), r.end(), ci.r);
+      std::copy(pr.begin(), pr.end(), ci.p);
+      ros2::Image im{};
+      im.header = ci.header;
+      im.height = p.height_px;
+      im.width = p.width_px;
+      im.encoding = const_cast<char*>("rgb8");
+      im.is_bigendian = 0;
+      im.step = 3 * p.width_px;
+      im.data = wire::borrow_seq(rgb);
+      rb.image.write(im);
+      rb.info.write(ci);
+      // 16UC1 in millimetres, 0 = no reading (REP 118): picket's depth buffer as it is, in host byte order
+      ros2::Image d{};
+      d.header = ci.header;
+      d.height = p.height_px;
+      d.width = p.width_px;
+      d.encoding = const_cast<char*>("16UC1");
+      d.is_bigendian = std::endian::native == std::endian::big ? 1 : 0;
+      d.step = 2 * p.width_px;
+      d.data = wire::BorrowedSeq<std::uint8_t>(reinterpret_cast<const std::uint8_t*>(depth_mm.data()), 2 * n);
+      rb.depth.write(d);
+      rb.depth_info.write(ci);
+      ++rb.frames;
+    }
+  }
+
+  // ---- driving robot N: presence, the sim's word about it, cmd_vel -> the wheels
+  std::optional<std::uint32_t> live_owner_pid() {
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(options.startup_check_s));
+    while (Clock::now() < deadline) {
+      presence_reader->wait(DDS_MSECS(50));
+      auto samples = presence_reader->read();
+      for (std::size_t i = 0; i < samples.size(); ++i) {
+        const auto& info = samples.info(i);
+        if (info.valid_data && info.instance_state == DDS_IST_ALIVE && samples[i].robot_id == *options.drive &&
+            samples[i].session != session) {
+          return samples[i].pid;
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
+  void announce() {
+    std::string policy(kDrivePolicy);
+    picket_msg_RobotPresence p{};
+    p.robot_id = *options.drive;
+    p.session = session;
+    p.pid = static_cast<std::uint32_t>(::getpid());
+    p.policy = wire::borrow(policy);
+    if (!presence_writer->write(p)) throw std::runtime_error("could not announce on fleet/robots");
+  }
+
+  // events about the driven robot: a refusal ends the bridge (as it ends a robot); taken only from the sim
+  // once one is followed
+  std::optional<int> check_events() {
+    auto samples = events.take();
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (!samples.info(i).valid_data) continue;
+      const picket_msg_SimEvent& e = samples[i];
+      if (!options.drive || e.robot_id != *options.drive || e.session != session) continue;
+      const auto sender = sender_of(events, samples.info(i));
+      if (sim && sim_alive() && (!sender || *sender != *sim)) {
+        ++foreign_events;
+        continue;
+      }
+      switch (e.kind) {
+        case picket_msg_EVENT_SPAWNED:
+        case picket_msg_EVENT_TAKEN_OVER:
+          spdlog::info("driving robot {} from rt/{}: {}", *options.drive, robot_name(*options.drive, "cmd_vel"),
+                       wire::view(e.detail));
+          break;
+        case picket_msg_EVENT_DUPLICATE_REFUSED:
+          spdlog::error("the simulator refused this bridge as robot {}'s driver: {}", *options.drive, wire::view(e.detail));
+          return kExitDuplicate;
+        case picket_msg_EVENT_SPAWN_FAILED:
+          spdlog::error("the simulator could not place robot {}: {}", *options.drive, wire::view(e.detail));
+          return kExitSpawnFailed;
+        default: break;
+      }
+    }
+    return std::nullopt;
+  }
+
+  void take_cmd_vel() {
+    std::array<void*, 16> ptrs{};
+    std::array<dds_sample_info_t, 16> infos{};
+    const dds_return_t n = dds_take(cmd_vel.handle(), ptrs.data(), infos.data(), ptrs.size(), ptrs.size());
+    if (n <= 0) return;
+    wire::LoanedSamples<ros2::Twist> samples(cmd_vel.handle(), std::vector<void*>(ptrs.begin(), ptrs.begin() + n),
+                                             std::vector<dds_sample_info_t>(infos.begin(), infos.begin() + n),
+                                             static_cast<std::size_t>(n));
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (!samples.info(i).valid_data) continue;
+      const ros2::Twist& t = samples[i];
+      const WheelCommand w = wheels_from_twist(
+          {t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z}, drive_base);
+      ++twists[static_cast<std::size_t>(w.verdict)];
+      if (refused(w.verdict)) {
+        if (wall_s() - twist_logged_s >= options.report_period_s) {
+          twist_logged_s = wall_s();
+          spdlog::warn("refused a cmd_vel Twist ({}: linear.x {} angular.z {}); wheels unchanged; {} refused so far",
+                       twist_verdict_name(w.verdict), t.linear.x, t.angular.z, twists_refused());
+        }
+        continue;
+      }
+      left = w.left_rad_s;
+      right = w.right_rad_s;
+      last_twist = Clock::now();
+      has_twist = true;
+    }
+  }
+  std::uint64_t twists_refused() const {
+    return twists[static_cast<std::size_t>(TwistVerdict::kNonFinite)] + twists[static_cast<std::size_t>(TwistVerdict::kAbsurd)];
+  }
+
+  // the standing wheel speeds: the newest Twist's while younger than the cmd_vel timeout, else zero (the
+  // sim's watchdog stops the wheels on top of this when the bridge itself goes silent)
+  void answer(std::uint64_t frame) {
+    const bool fresh = has_twist && std::chrono::duration<double>(Clock::now() - last_twist).count() <=
+                                        options.cmd_vel_timeout_s;
+    if (!fresh && has_twist) {
+      has_twist = false;
+      spdlog::info("no cmd_vel for {:.2f} s: robot {} commanded zero", options.cmd_vel_timeout_s, *options.drive);
+    }
+    command(frame, fresh ? left : 0.0, fresh ? right : 0.0);
+  }
+  void command(std::uint64_t frame, double l, double r) {
+    picket_msg_WheelCommand c{};
+    c.robot_id = *options.drive;
+    c.session = session;
+    c.answers_frame = frame;
+    c.left_rad_s = l;
+    c.right_rad_s = r;
+    wheels->write(c);
+    last_answered = frame;
+  }
+
+  double wall_s() const { return std::chrono::duration<double>(Clock::now() - started).count(); }
+
+  void report(bool final_line) {
+    if (!final_line && wall_s() - reported_s < options.report_period_s) return;
+    reported_s = wall_s();
+    std::uint64_t scans = 0, frames = 0, failed = tf.failed() + clock.failed(), malformed = 0;
+    for (const auto& [id, r] : robots) {
+      scans += r->scans;
+      frames += r->frames;
+      failed += r->failed_writes();
+      malformed += r->malformed;
+    }
+    spdlog::info("{}robots {}, sonar scans {}, camera frames {}, tf {}, failed ROS writes {}, malformed frames {}, "
+                 "refused fleet samples: not_the_sim {} before_sim {} unknown_writer {}",
+                 final_line ? "final: " : "", robots.size(), scans, frames, tf.written(), failed, malformed,
+                 fleet_refused[0], fleet_refused[1], fleet_refused[2]);
+    if (options.drive) {
+      spdlog::info("{}cmd_vel for robot {}: accepted {}, saturated {}, refused non_finite {}, absurd {}; foreign events {}",
+                   final_line ? "final: " : "", *options.drive, twists[0], twists[1], twists[2], twists[3], foreign_events);
+    }
+  }
+
+  int run() {
+    if (options.drive) {
+      if (auto pid = live_owner_pid()) {
+        spdlog::error("robot {} is already driven by a live process (pid {}); stop it first to drive it from ROS",
+                      *options.drive, *pid);
+        return kExitDuplicate;
+      }
+      announce();
+      spdlog::info("announced robot {} (session {:016x}); cmd_vel on rt/{}", *options.drive, session,
+                   robot_name(*options.drive, "cmd_vel"));
+    }
+    spdlog::info("bridging fleet domain {} to ROS_DOMAIN_ID {}", options.fleet_domain, options.ros_domain);
+    while (!shutdown.requested()) {
+      (void)dds_waitset_wait(waitset.handle(), nullptr, 0, DDS_MSECS(100));
+      if (auto code = check_events()) return *code;
+      if (options.drive) take_cmd_vel();
+      take_truth();
+      for (auto& [id, r] : robots) {
+        take_rgbd(*r);
+        take_sonar(*r);
+      }
+      report(false);
+    }
+    if (options.drive) {
+      command(last_answered, 0.0, 0.0);
+      (void)wheels->wait_for_acks(DDS_MSECS(500));
+    }
+    report(true);
+    return kExitOk;
+  }
+
+  BridgeOptions options;
+  wire::ShutdownSignal& shutdown;
+  wire::Participant fleet;
+  wire::Entity ros_domain;
+  wire::Entity ros;
+  wire::Entity waitset;
+  wire::Reader<picket_msg_WorldTruth> truth;
+  wire::Reader<picket_msg_SimEvent> events;
+  RosWriter<ros2::TFMessage> tf;
+  RosWriter<ros2::Clock> clock;
+  std::map<std::uint32_t, std::unique_ptr<RobotBridge>> robots;
+  std::optional<wire::Guid> sim;
+  const scenario::SonarSettings sonar_settings{};
+  std::array<std::uint64_t, kFleetRefusalCount> fleet_refused{};
+  double refusal_logged_s{-1e300};
+  // driving
+  const DiffDrive drive_base{pioneer_drive()};
+  std::uint64_t session{0};
+  std::optional<wire::Reader<picket_msg_RobotPresence>> presence_reader;
+  std::optional<wire::Writer<picket_msg_RobotPresence>> presence_writer;
+  std::optional<wire::Writer<picket_msg_WheelCommand>> wheels;
+  wire::Entity cmd_vel_topic;
+  wire::Entity cmd_vel;
+  wire::Entity cmd_vel_cond;
+  double left{0.0};
+  double right{0.0};
+  bool has_twist{false};
+  Clock::time_point last_twist{};
+  std::uint64_t last_answered{0};
+  std::array<std::uint64_t, kTwistVerdictCount> twists{};
+  std::uint64_t foreign_events{0};
+  double twist_logged_s{-1e300};
+  Clock::time_point started{Clock::now()};
+  double reported_s{0.0};
+};
+
+Bridge::Bridge(BridgeOptions options, wire::ShutdownSignal& shutdown)
+    : impl_(std::make_unique<Impl>(std::move(options), shutdown)) {}
+Bridge::~Bridge() = default;
+int Bridge::run() { return impl_->run(); }
+
+}  // namespace picket::ros2_bridge

@@ -1,0 +1,133 @@
+// checked by code we did not write: a real picket-sim, picket-ros2-bridge --drive 1, and a Fast DDS
+// participant (picket-ros2-fastdds-peer, the shipped loopback profile) that receives the bridge's colour
+// and depth images and a sonar Range and drives robot 1 through cmd_vel; the robot moves in the sim's truth.
+#include <catch2/catch.hpp>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "picket/wire/participant.hpp"
+#include "process.hpp"
+#include "sim_harness.hpp"
+
+using namespace picket::testing;
+using namespace std::chrono_literals;
+
+namespace {
+
+constexpr const char* kWorld = R"(
+name: ros2_test
+arena: {size: [12, 8]}
+robots:
+  - {id: 1, start: {x: 3.0, y: 4.0, yaw_deg: 0}}
+intruders:
+  - {name: blue, color: [20, 40, 230], start: {x: 9.0, y: 6.5, yaw_deg: 90}, motion: {kind: still}}
+)";
+
+// "key value key value ..." after "summary"
+std::map<std::string, std::string> parse_summary(const std::string& out) {
+  std::map<std::string, std::string> kv;
+  const auto at = out.find("summary ");
+  if (at == std::string::npos) return kv;
+  std::istringstream in(out.substr(at + 8, out.find('\n', at) - at - 8));
+  std::string k, v;
+  while (in >> k >> v) kv[k] = v;
+  return kv;
+}
+
+// a ROS domain of this test's own, never the fleet's (parallel runs pick different ones)
+int ros_domain_for_test() {
+  const int fleet = static_cast<int>(picket::wire::domain_from_env());
+  int d = 100 + static_cast<int>(::getpid() % 100);
+  if (d == fleet) ++d;
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("a Fast DDS participant receives the bridge's images and ranges and drives a robot through cmd_vel",
+          "[ros2][integration]") {
+  isolate_dds();
+  const int ros_domain = ros_domain_for_test();
+  SimProcess sim(kWorld, {"--duration", "60"});
+  picket::wire::Participant participant;
+  Observer obs(participant);
+  REQUIRE(obs.wait_matched(20s));
+  const std::string dir = sim.dir();
+  ChildProcess bridge({bin_path("picket-ros2-bridge"), "--ros-domain", std::to_string(ros_domain), "--drive", "1"},
+                      dir + "/bridge.log");
+  auto spawned = obs.wait_event(picket_msg_EVENT_SPAWNED, 1, 20s);
+  REQUIRE(spawned);
+  const auto before = obs.wait_truth_time(spawned->sim_time_s + 0.3, 10s);
+  REQUIRE(before);
+  REQUIRE(before->bodies.count("robot_1") == 1);
+  const auto start = before->bodies.at("robot_1");
+
+  // forward at 0.2 m/s for 6 s of wall time, as a ROS teleop node would
+  const std::string out_path = dir + "/peer.out";
+  ChildProcess peer({bin_path("picket-ros2-fastdds-peer"), PICKET_FASTDDS_PROFILE, std::to_string(ros_domain), "1",
+                     "6", "0.2", "0.0"},
+                    out_path);
+  const auto status = peer.wait(30s);
+  const std::string out = read_file(out_path);
+  INFO("peer output:\n" << out << "\nbridge log:\n" << read_file(dir + "/bridge.log"));
+  REQUIRE(status);
+  CHECK(*status == 0);
+  const auto kv = parse_summary(out);
+  REQUIRE(!kv.empty());
+  // the colour image: rgb8, width * height * 3 bytes, step 3 * width
+  REQUIRE(std::stoul(kv.at("images")) > 0);
+  const unsigned long w = std::stoul(kv.at("width"));
+  const unsigned long h = std::stoul(kv.at("height"));
+  CHECK(w > 0);
+  CHECK(h > 0);
+  CHECK(kv.at("encoding") == "rgb8");
+  CHECK(std::stoul(kv.at("image_bytes")) == w * h * 3);
+  CHECK(std::stoul(kv.at("step")) == w * 3);
+  // the depth image: 16UC1, two bytes a pixel
+  CHECK(std::stoul(kv.at("depth")) > 0);
+  CHECK(kv.at("depth_encoding") == "16UC1");
+  CHECK(std::stoul(kv.at("depth_bytes")) == w * h * 2);
+  // a sonar: robot 1's so3, REP 117 ranges within the sonar's reach (or +inf: nothing there)
+  CHECK(std::stoul(kv.at("ranges")) > 0);
+  CHECK(kv.at("frame") == "robot_1/so3");
+  const double range = std::stod(kv.at("range"));
+  const double max_range = std::stod(kv.at("max_range"));
+  CHECK(max_range > 0.0);
+  CHECK((std::isinf(range) || (range > 0.0 && range <= max_range)));
+
+  // the robot moved forward (+x at yaw 0) in the sim's truth, driven only through cmd_vel
+  const auto after = obs.wait_truth_time(0.0, 5s);
+  REQUIRE(after);
+  obs.poll();
+  const auto& last = obs.truths().back().bodies.at("robot_1");
+  const double moved = std::hypot(last[0] - start[0], last[1] - start[1]);
+  INFO("robot_1 from (" << start[0] << ", " << start[1] << ") to (" << last[0] << ", " << last[1] << ")");
+  CHECK(moved > 0.3);
+  CHECK(last[0] - start[0] > 0.3);
+
+  // the bridge stops cleanly on SIGTERM and says what it bridged and refused
+  bridge.signal(SIGTERM);
+  const auto bridge_status = bridge.wait(10s);
+  REQUIRE(bridge_status);
+  CHECK(*bridge_status == 0);
+  const std::string log = read_file(dir + "/bridge.log");
+  CHECK_THAT(log, Catch::Contains("final: cmd_vel for robot 1: accepted"));
+}
+
+TEST_CASE("the bridge refuses the fleet's own DDS domain as its ROS domain", "[ros2][integration]") {
+  isolate_dds();
+  const std::string dir = make_temp_dir("picket-ros2-test");
+  const int fleet = static_cast<int>(picket::wire::domain_from_env());
+  ChildProcess bridge({bin_path("picket-ros2-bridge"), "--ros-domain", std::to_string(fleet)}, dir + "/bridge.log");
+  const auto status = bridge.wait(10s);
+  REQUIRE(status);
+  CHECK(*status == 2);
+  CHECK_THAT(read_file(dir + "/bridge.log"), Catch::Contains("the fleet's own DDS domain"));
+}
