@@ -144,6 +144,9 @@ def cmd_up(args, quiet=False):
     secure = bool(getattr(args, "secure", False))
     if protection is not None and not secure:
         raise UserError("--protection needs --secure")
+    ros2 = ros2_domain(args)
+    if ros2 is not None and (getattr(args, "netns", False) or secure):
+        raise UserError("--ros2 runs the bridge on loopback with the plain config: not with --netns or --secure")
     if secure:
         sec = secure_module()
         protection = protection or "encrypt"
@@ -211,10 +214,13 @@ def cmd_up(args, quiet=False):
         recorder = fleet.start_recorder(run, procs)
         monitor = fleet.start_monitor(run, procs)
         robots = [fleet.start_robot(run, procs, i) for i in ids]
+        bridge = [fleet.start_ros2_bridge(run, procs, ros2)] if ros2 is not None else []
     except (UserError, OSError) as e:
         teardown(run, procs)
         raise UserError(f"could not start the fleet: {e}; stopped what had started", 1)
-    why = wait_healthy(run, sim, [sim, recorder, monitor] + robots, ids, fleet.HEALTH_TIMEOUT_S)
+    why = wait_healthy(run, sim, [sim, recorder, monitor] + robots + bridge, ids, fleet.HEALTH_TIMEOUT_S)
+    if not why and bridge:
+        why = fleet.wait_ros2_bridging(bridge[0], ids, fleet.HEALTH_TIMEOUT_S)
     if why:
         teardown(run, procs)
         raise UserError(f"the fleet did not come up: {why}; stopped everything it started "
@@ -222,10 +228,29 @@ def cmd_up(args, quiet=False):
     where = f" in network namespaces pk{short}-* ({procs['meta']['net']['net']}.0.0/16)" if args.netns else ""
     if secure:
         where += f"; DDS Security on (topics {protection}, an identity per process in {run}/security)"
+    if bridge:
+        where += f"; ROS 2 bridge in ROS_DOMAIN_ID {ros2} (rt/robot_N/..., docs/ROS2.md)"
     if not quiet:
         print(f"picket: fleet up in {run}: sim, monitor and {len(ids)} robots {ids} ({args.clock} clock, "
               f"policy {args.policy}{', config ' + config if config else ''}){where}; every robot answering")
     return 0
+
+
+def ros2_domain(args):
+    """the ROS domain of picket up --ros2 (ROS_DOMAIN_ID, 0 when unset), None without --ros2; never the fleet's
+    own domain, where ROS peers would meet picket's raw topics"""
+    if not getattr(args, "ros2", False):
+        return None
+    if not os.path.exists(binary("picket-ros2-bridge")):
+        raise UserError(f"--ros2: {binary('picket-ros2-bridge')} is not built (scripts/setup builds it)")
+    text = os.environ.get("ROS_DOMAIN_ID") or "0"
+    if not text.isdigit() or int(text) > 232:
+        raise UserError(f"ROS_DOMAIN_ID='{text}': expected an integer 0..232")
+    fleet_domain = int(os.environ.get("PICKET_DDS_DOMAIN") or 0)
+    if int(text) == fleet_domain:
+        raise UserError(f"--ros2: ROS_DOMAIN_ID {text} is the fleet's own DDS domain (PICKET_DDS_DOMAIN "
+                        f"{fleet_domain}); move one of them, e.g. PICKET_DDS_DOMAIN=1 picket up --ros2")
+    return int(text)
 
 
 def teardown(run, procs, force=True):
@@ -566,6 +591,7 @@ def main(argv):
         p.add_argument("--config", help="robot config YAML passed to every robot")
         p.add_argument("--duration", type=float, default=90.0, help="sim seconds to run (0 = until stopped)")
         p.add_argument("--no-video", action="store_true", help="skip the top-down video")
+        p.add_argument("--ros2", action="store_true", help="also start picket-ros2-bridge (ROS_DOMAIN_ID, docs/ROS2.md)")
 
     add_up_args(sub.add_parser("up", help="start a fleet; returns once every process runs"))
     sub.add_parser("status", help="every process of the fleet")

@@ -7,8 +7,8 @@ import time
 
 from . import netns
 from .health import log_size, sim_time_now, wait_body_released, wait_healthy
-from .runs import (BIN, LIVE, UserError, binary, live_records, log_event, newest, save_procs, start_process,
-                   state_of, stop)
+from .runs import (BIN, LIVE, UserError, binary, failure_reason, live_records, log_event, newest, save_procs,
+                   start_process, state_of, stop)
 
 HEALTH_TIMEOUT_S = float(os.environ.get("PICKET_HEALTH_TIMEOUT", "45"))
 
@@ -96,6 +96,26 @@ def start_monitor(run, procs):
         if meta.get("config"):
             argv += ["--robot-config", meta["config"]]
     return start_process(run, procs, "monitor", argv, "monitor", None, ns, cfg)
+
+
+def start_ros2_bridge(run, procs, ros_domain):
+    """picket-ros2-bridge (picket up --ros2): the fleet's sensors and truth as ROS 2 topics in ros_domain"""
+    return start_process(run, procs, "ros2", [binary("picket-ros2-bridge"), "--ros-domain", str(ros_domain)],
+                         "ros2_bridge")
+
+
+def wait_ros2_bridging(rec, ids, timeout_s):
+    """None once the bridge's log says it bridges every robot in ids, else why not"""
+    deadline = time.time() + timeout_s
+    while time.time() < deadline:
+        if state_of(rec) not in LIVE:
+            return f"the ROS 2 bridge exited: {failure_reason(rec['log'])}"
+        with open(rec["log"], errors="replace") as f:
+            text = f.read()
+        if all(f"robot {i}: bridging" in text for i in ids):
+            return None
+        time.sleep(0.1)
+    return f"the ROS 2 bridge did not see every robot within {timeout_s:.0f} s (log {rec['log']})"
 
 
 def live_robot_ids(procs):
