@@ -273,26 +273,62 @@ def check_followed_again(record, kill_off, rid, within_s=ANSWER_WITHIN_S, search
     """the intruder the killed robot followed is claimed by another robot within `within_s` where a
     teammate had it in view in the 2 s before the kill (a backup follower: the policy's 2 s takeover),
     else within `search_s` (nobody saw it: it has to be searched for). Claim lines without 'sees' (older
-    records) always get `within_s`."""
+    records) always get `within_s`. The verdict says which bound applied (bound: "backup", "search" or
+    "no_claims"), bound_s its seconds, after_s the takeover's, t_kill the sim time of the killed robot's
+    last claim."""
     before = [r for o, r in record if "claim" in r and o < kill_off and r["claim"] == rid]
     target = before[-1]["target"] if before else ""
     if not target:
-        return {"check": "intruder followed again", "robot": rid, "ok": None,
+        return {"check": "intruder followed again", "robot": rid, "ok": None, "bound": None,
                 "detail": "the robot followed nothing when killed"}
     t_kill = before[-1]["t"]
     recent = [r for o, r in record if "claim" in r and o < kill_off and r["claim"] != rid and
               t_kill - BACKUP_LOOKBACK_S <= r["t"] <= t_kill]
     backup = sorted({r["claim"] for r in recent if target in r.get("sees", [target]) or r["target"] == target})
-    bound = within_s if backup or not recent else search_s
+    searched = not backup and bool(recent)
+    bound = search_s if searched else within_s
     why = (f"teammates {backup} saw it before the kill" if backup else
            "no teammate saw it in the 2 s before the kill: found by search" if recent else "no teammate claims")
+    # which bound: "backup" (a teammate saw it: 2 s), "search" (teammates claimed, none saw it: 25 s),
+    # "no_claims" (no teammate claimed anything in the 2 s before: nothing to judge by, the strict 2 s)
+    name = "backup" if backup else ("search" if searched else "no_claims")
+    out = {"check": "intruder followed again", "robot": rid, "bound": name, "bound_s": bound, "t_kill": t_kill}
     for c in claims_between(record, kill_off):
         if c["claim"] != rid and c["target"] == target and c["t"] >= t_kill:
             dt = c["t"] - t_kill
-            return {"check": "intruder followed again", "robot": rid, "ok": dt <= bound,
-                    "detail": f"{target} claimed by robot {c['claim']} {dt:.2f} s after (at most {bound:g} s: {why})"}
-    return {"check": "intruder followed again", "robot": rid, "ok": False,
-            "detail": f"{target} never claimed again ({why})"}
+            return dict(out, ok=dt <= bound, after_s=round(dt, 3),
+                        detail=f"{target} claimed by robot {c['claim']} {dt:.2f} s after (at most {bound:g} s: {why})")
+    return dict(out, ok=False, detail=f"{target} never claimed again ({why})")
+
+
+def followed_again_bounds(rows):
+    """how often each bound of 'intruder followed again' applied over nemesis rows, and its verdicts:
+    {"backup" | "search" | "no_claims": {"n", "pass", "fail", "max_s"}}"""
+    out = {b: {"n": 0, "pass": 0, "fail": 0, "max_s": None} for b in ("backup", "search", "no_claims")}
+    for r in rows:
+        for c in r.get("checks") or []:
+            if c.get("check") != "intruder followed again" or c.get("bound") not in out:
+                continue
+            b = out[c["bound"]]
+            b["n"] += 1
+            b["pass" if c["ok"] else "fail"] += 1
+            if c.get("after_s") is not None:
+                b["max_s"] = c["after_s"] if b["max_s"] is None else max(b["max_s"], c["after_s"])
+    return out
+
+
+def bounds_text(rows, within_s=ANSWER_WITHIN_S, search_s=SEARCH_WITHIN_S):
+    """one markdown paragraph: which bound 'intruder followed again' applied how often"""
+    b = followed_again_bounds(rows)
+
+    def part(name, what, s):
+        x = b[name]
+        worst = f", slowest {x['max_s']:.2f} s" if x["max_s"] is not None else ""
+        return f"{x['n']} with the {s:g} s bound ({what}: {x['pass']} passed, {x['fail']} failed{worst})"
+
+    return ("Intruder followed again after a kill: " + part("backup", "a teammate saw the target in the 2 s "
+            "before", within_s) + "; " + part("search", "nobody saw it: searched for", search_s) + "; " +
+            part("no_claims", "no teammate claimed anything in the 2 s before", within_s) + ".\n")
 
 
 MONITOR_TAIL_S = 8.0  # the monitor writes its partial record every 5 s of sim time, at most every 2 s wall
@@ -331,13 +367,14 @@ def check_monitor_crash(before, after, kill_wall, written_wall, tail_s=MONITOR_T
 
 def verdict_table(rows):
     """markdown table of nemesis rows: {n, t, fault, targets, checks: [...]}"""
-    out = ["| # | sim t (s) | fault | targets | check | robot | verdict | measured |",
-           "|---|---|---|---|---|---|---|---|"]
+    out = ["| # | sim t (s) | fault | targets | check | robot | verdict | bound | measured |",
+           "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         checks = r.get("checks") or [{"check": "-", "robot": "-", "ok": None, "detail": "no invariant applies"}]
         for c in checks:
             v = "PASS" if c["ok"] else ("n/a" if c["ok"] is None else "**FAIL**")
             t = f"{r['t']:.1f}" if isinstance(r.get("t"), (int, float)) else "-"
+            bound = f"{c['bound']} {c['bound_s']:g} s" if c.get("bound") and c.get("bound_s") else "-"
             out.append(f"| {r['n']} | {t} | {r['fault']} | {r['targets']} | {c['check']} | {c['robot']} | {v} | "
-                       f"{c['detail']} |")
+                       f"{bound} | {c['detail']} |")
     return "\n".join(out) + "\n"

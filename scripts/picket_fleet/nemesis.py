@@ -104,7 +104,13 @@ def one_fault(run, procs, rng, n, out):
             checks.append(invariants.check_cut(record, inject, heal, rid))
             checks.append(invariants.check_answers_after(record, heal, rid))
     if kind == "robot_kill" and meta.get("policy") == "picket":
-        checks.append(invariants.check_followed_again(record, inject["truth_offset"], one[0]))
+        v = invariants.check_followed_again(record, inject["truth_offset"], one[0])
+        if v["ok"] is False and v.get("bound_s") and invariants.covered_s(record, inject) < v["bound_s"] + 0.5:
+            # not claimed again yet, and the record does not reach the bound (25 s when searched for):
+            # wait until it does, as the recorder writes it, before calling it a failure
+            record = record_covering(run, inject, v["bound_s"] + 0.5, timeout_s=v["bound_s"] + 30.0)
+            v = invariants.check_followed_again(record, inject["truth_offset"], one[0])
+        checks.append(v)
     if kind == "sim_restart" and restart is not None:
         for rid in fleet.live_robot_ids(procs):
             checks.append(invariants.check_drives_after_restart(record, restart, rid))
@@ -177,9 +183,11 @@ def cmd_nemesis(args):
     table = invariants.verdict_table(rows)
     with open(os.path.join(run, "nemesis.md"), "w") as f:
         f.write(f"# Nemesis: seed {args.seed}, {args.minutes:g} min, {n} faults\n\n"
-                f"{passed} checks passed, {failed} failed, {len(checks) - passed - failed} not applicable.\n\n{table}")
+                f"{passed} checks passed, {failed} failed, {len(checks) - passed - failed} not applicable.\n\n"
+                f"{invariants.bounds_text(rows)}\n{table}")
     print(f"nemesis: seed {args.seed}: {n} faults, {passed} checks passed, {failed} failed; "
           f"{os.path.join(run, 'nemesis.md')}")
+    print(f"nemesis: {invariants.bounds_text(rows).strip()}")
     if started:
         cmd_down(types.SimpleNamespace(force=False))
     return 1 if failed or interrupted else 0

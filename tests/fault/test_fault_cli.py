@@ -134,7 +134,7 @@ class Faults(unittest.TestCase):
         rc, out = self.cli("fault", "robot", "restart", "2")
         self.assertEqual(rc, 0, out)
         heal = self.last_event("robot_restart")
-        self.check(inv.check_no_drive(self.record(), ev, heal, 2, self.meta["watchdog_s"]))
+        self.check(inv.check_no_drive(self.settled(heal, 0.5), ev, heal, 2, self.meta["watchdog_s"]))
         rc, out = self.cli("fault", "robot", "pause", "3")
         self.assertEqual(rc, 0, out)
         ev = self.last_event("robot_pause")
@@ -189,7 +189,7 @@ class Faults(unittest.TestCase):
         self.check(inv.check_monitor_crash(before, self.metrics(), ev["wall"], os.path.getmtime(path)))
         with open(os.path.join(self.run_dir, "report.md")) as f:
             self.assertIn("partial", f.read().lower())
-        after = inv.frames_between(self.record(), ev["truth_offset"])
+        after = inv.window(self.settled(ev, 1.0), ev)
         self.assertGreater(len(after), 5, "the truth record goes on without the monitor")
 
     def test_7_heal_and_the_fault_log(self):
@@ -200,10 +200,11 @@ class Faults(unittest.TestCase):
                   "sim_resume", "sim_restart", "monitor_kill", "network", "all"):
             self.assertIn(k, kinds)
 
-    SLACK = 4  # truth rows after a fault-log offset that may still be from before the change
-
-    def rows_after(self, event, rid):
-        return [fr["robots"][str(rid)] for fr in inv.frames_between(self.record(), event["truth_offset"])
+    def rows_after(self, event, rid, span_s):
+        """robot rid's truth rows of the frames the sim published after the event (by the sim's own clock,
+        not where the record stood: a recorder running behind writes frames from before the change after
+        the event's offset), once the recorder has written `span_s` past it"""
+        return [fr["robots"][str(rid)] for fr in inv.window(self.settled(event, span_s), event)
                 if str(rid) in fr["robots"]]
 
     def test_8_sensor_latency_and_frame_drops(self):
@@ -224,15 +225,14 @@ class Faults(unittest.TestCase):
         self.assertIn("drop 2:50 %", out)
         drop = self.last_event("sensor_drop")
         time.sleep(4)
-        self.settled(drop, 3.5)
-        # the truth record is written by its own process and may trail the sim by a few frames: frames sent
-        # before the change was applied can still land after the fault log's offset (SLACK rows)
-        r1 = self.rows_after(lat, 1)[self.SLACK:]
+        # each event is logged once the sim said it applies the change: every frame it published after that
+        # carries it
+        r1 = self.rows_after(lat, 1, 3.5)
         self.assertTrue(r1 and all(r[11] == 400 for r in r1), "the truth shows 400 ms on robot 1")
         with open(robot1_log, errors="replace") as f:
             f.seek(log_off)
             self.assertIn("s behind the newest sim time heard", f.read(), "robot 1 noticed its stale frames")
-        r2 = self.rows_after(drop, 2)
+        r2 = self.rows_after(drop, 2, 3.5)
         share = (r2[-1][10] - r2[0][10]) / (len(r2) - 1)
         print(f"  drop-frames 50 %: the sim withheld {share:.2f} of robot 2's frames over {len(r2)} frames",
               flush=True)
@@ -241,10 +241,9 @@ class Faults(unittest.TestCase):
         self.assertEqual(rc, 0, out)
         self.assertIn("sensor faults removed (sim: none)", out)
         heal = self.last_event("sensor")
-        time.sleep(2)
-        r1, r2 = self.rows_after(heal, 1), self.rows_after(heal, 2)
-        self.assertTrue(all(r[11] == 0 for r in r1[self.SLACK:]), "no latency after the heal")
-        self.assertEqual(r2[-1][10], r2[self.SLACK][10], "no frame withheld after the heal")
+        r1, r2 = self.rows_after(heal, 1, 2.5), self.rows_after(heal, 2, 2.5)
+        self.assertTrue(len(r1) > 10 and all(r[11] == 0 for r in r1), "no latency after the heal")
+        self.assertTrue(len(r2) > 10 and r2[-1][10] == r2[0][10], "no frame withheld after the heal")
         self.check(inv.check_answers_after(self.settled(heal), heal, 1))
         with open(os.path.join(self.run_dir, "sensor_faults.txt")) as f:
             self.assertNotIn("latency_ms", f.read())

@@ -145,6 +145,43 @@ class FollowedAgain(unittest.TestCase):
         text, rec = record(late)
         self.assertFalse(inv.check_followed_again(rec, offset_of(text, 2), 1)["ok"])
 
+    def test_the_verdict_names_its_bound(self):
+        saw = [{"claim": 2, "t": 4.5, "target": "", "mode": "search", "sees": ["blue"]},
+               {"claim": 1, "t": 5.0, "target": "blue", "mode": "pursue", "sees": ["blue"]},
+               {"claim": 2, "t": 6.0, "target": "blue", "mode": "pursue", "sees": ["blue"]}]
+        text, rec = record(saw)
+        r = inv.check_followed_again(rec, offset_of(text, 2), 1)
+        self.assertEqual((r["bound"], r["bound_s"], r["after_s"]), ("backup", 2.0, 1.0))
+        unseen = [dict(saw[0], sees=[])] + saw[1:]
+        text, rec = record(unseen)
+        r = inv.check_followed_again(rec, offset_of(text, 2), 1)
+        self.assertEqual((r["bound"], r["bound_s"]), ("search", 25.0))
+        text, rec = record(saw[1:])
+        r = inv.check_followed_again(rec, offset_of(text, 1), 1)
+        self.assertEqual((r["bound"], r["bound_s"]), ("no_claims", 2.0))
+
+    def test_bounds_are_counted_in_the_table(self):
+        rows = [{"n": 1, "t": 3.0, "fault": "kill", "targets": [1], "checks": [
+                    {"check": "intruder followed again", "robot": 1, "ok": True, "bound": "backup", "bound_s": 2.0,
+                     "after_s": 0.8, "detail": "d"}]},
+                {"n": 2, "t": 9.0, "fault": "kill", "targets": [2], "checks": [
+                    {"check": "intruder followed again", "robot": 2, "ok": True, "bound": "search", "bound_s": 25.0,
+                     "after_s": 6.5, "detail": "d"},
+                    {"check": "answers after heal", "robot": 2, "ok": True, "detail": "d"}]},
+                {"n": 3, "t": 19.0, "fault": "kill", "targets": [3], "checks": [
+                    {"check": "intruder followed again", "robot": 3, "ok": False, "bound": "backup", "bound_s": 2.0,
+                     "after_s": 2.4, "detail": "d"}]}]
+        b = inv.followed_again_bounds(rows)
+        self.assertEqual(b["backup"], {"n": 2, "pass": 1, "fail": 1, "max_s": 2.4})
+        self.assertEqual(b["search"], {"n": 1, "pass": 1, "fail": 0, "max_s": 6.5})
+        self.assertEqual(b["no_claims"]["n"], 0)
+        text = inv.bounds_text(rows)
+        self.assertIn("2 with the 2 s bound", text)
+        self.assertIn("1 with the 25 s bound", text)
+        table = inv.verdict_table(rows)
+        self.assertIn("| search 25 s |", table)
+        self.assertIn("| - |", table)  # a check without a bound
+
     def test_following_nothing_is_not_applicable(self):
         text, rec = record([{"claim": 1, "t": 5.0, "target": "", "mode": "search"}])
         self.assertIsNone(inv.check_followed_again(rec, offset_of(text, 1), 1)["ok"])
