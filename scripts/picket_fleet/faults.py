@@ -270,6 +270,61 @@ def heal_sensors(run, procs):
     return f"sensor faults removed (sim: {now})"
 
 
+DISK_FILL = "disk_full.fill"  # the file that fills the run folder's filesystem
+DISK_MAX_MB = 512  # larger filesystems are refused: that could be the machine's own disk
+
+
+def disk_full(run, procs):
+    """fills the filesystem of the run folder (a small one: a tmpfs of a few MB the caller mounted for
+    PICKET_RUNS_DIR) with DISK_FILL until it refuses a byte: every later write of the fleet's processes
+    fails (ENOSPC) until `heal_disk`. Logged before the fill (nothing can be logged after it)."""
+    st = os.statvfs(run)
+    total_mb = st.f_blocks * st.f_frsize / 1e6
+    if total_mb > DISK_MAX_MB:
+        raise UserError(f"the run folder's filesystem holds {total_mb:.0f} MB: disk-full fills it, so it is refused "
+                        f"above {DISK_MAX_MB} MB (it could be the machine's own disk); put PICKET_RUNS_DIR on a "
+                        f"small tmpfs (mount -t tmpfs -o size=16m tmpfs DIR)", 1)
+    path = os.path.join(run, DISK_FILL)
+    if os.path.exists(path):
+        raise UserError(f"the disk is full already ({path}); 'picket fault heal' first", 1)
+    fid = fault_id(run)
+    rec = log_event(run, {"id": fid, "t": sim_time_now(run), "fault": "disk_full", "action": "inject",
+                          "free_bytes": st.f_bavail * st.f_frsize, "fs_bytes": st.f_blocks * st.f_frsize})
+    filled = 0
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+    try:
+        for chunk in (1 << 20, 1 << 16, 1 << 12, 1):  # large chunks, then down to the last byte
+            block = b"\0" * chunk
+            while True:
+                try:
+                    n = os.write(fd, block)
+                except OSError:
+                    break
+                filled += n
+                if n < chunk:
+                    break
+    finally:
+        os.close(fd)
+    free = os.statvfs(run).f_bavail * os.statvfs(run).f_frsize
+    rec = dict(rec, filled_bytes=filled, free_after=free)
+    return rec
+
+
+def heal_disk(run):
+    """removes the disk-full filler (first thing of a heal: nothing else could write before); logs the heal
+    with how long the disk was full. None when the disk was not filled."""
+    path = os.path.join(run, DISK_FILL)
+    try:
+        size = os.path.getsize(path)
+        os.remove(path)
+    except FileNotFoundError:
+        return None
+    fill = next((e for e in reversed(_faults_log(run)) if e.get("fault") == "disk_full"), None)
+    full_s = time.time() - fill["wall"] if fill else None
+    return log_event(run, {"t": sim_time_now(run), "fault": "disk", "action": "heal", "freed_bytes": size,
+                           "full_s": round(full_s, 3) if full_s is not None else None})
+
+
 def process_fault(run, procs, target, action, robot_id=None):
     """kill | pause | resume | restart of a robot, the sim or the monitor; returns the log record"""
     if target == "robot":
@@ -313,8 +368,11 @@ def process_fault(run, procs, target, action, robot_id=None):
 def heal_all(run, procs):
     """removes every fault: network rules off, paused processes continued, killed robots and a killed sim
     started again (a killed monitor stays dead: a new one would overwrite its report)"""
-    heal_network(run, procs)
     done = []
+    disk = heal_disk(run)  # first: nothing (not even this heal's log) can be written on a full disk
+    if disk:
+        done.append(f"disk space freed ({disk['freed_bytes']} bytes, full for {disk['full_s']:.1f} s)")
+    heal_network(run, procs)
     for rec in live_records(procs):
         if state_of(rec) == "stopped":
             send(rec, signal.SIGCONT)
@@ -367,6 +425,9 @@ def add_parser(sub):
         q.add_argument("action", choices=acts)
         if target == "robot":
             q.add_argument("id", type=int)
+    q = fs.add_parser("disk-full", help="fill the run folder's filesystem (a small tmpfs: refused above "
+                      f"{DISK_MAX_MB} MB) until heal")
+    q.add_argument("--for", dest="for_s", type=float, help="free it after this many seconds (default: until healed)")
     fs.add_parser("heal", help="remove every fault")
     fs.add_parser("selftest", help="scripts/fault_netns: loss, partition, heal between two namespaces (root)")
 
@@ -413,6 +474,16 @@ def cmd_fault(args):
     elif args.fault in ("robot", "sim", "monitor"):
         rec = process_fault(run, procs, args.fault, args.action, getattr(args, "id", None))
         print(f"picket fault {rec['id']}: {rec['fault']}" + (" (healthy again)" if args.action == "restart" else ""))
+    elif args.fault == "disk-full":
+        if args.for_s is not None and not (0 < args.for_s <= 3600):
+            raise UserError(f"--for {args.for_s}: expected seconds in (0, 3600]")
+        rec = disk_full(run, procs)
+        print(f"picket fault {rec['id']}: the run folder's filesystem is full ({rec['filled_bytes']} bytes written "
+              f"to {DISK_FILL}, {rec['free_after']} bytes free)", flush=True)
+        if args.for_s:
+            time.sleep(args.for_s)
+            heal = heal_disk(run)
+            print(f"picket fault {rec['id']}: disk space freed after {heal['full_s']:.1f} s")
     elif args.fault == "heal":
         done = heal_all(run, procs)
         print("picket fault heal: every network fault removed" + (f"; {'; '.join(done)}" if done else ""))

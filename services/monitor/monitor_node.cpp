@@ -139,19 +139,37 @@ ReportContext MonitorNode::report_context(const std::string& end_reason) const {
     ctx.video_note = options_.video ? video_note_ : "run the monitor with --video for one";
   }
   ctx.mask_note = mask_note_;
+  ctx.writes_note = writes_.summary();
   return ctx;
+}
+
+void MonitorNode::note_write(const char* file, const std::exception* error) {
+  const double unix_s =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  if (error == nullptr) {
+    // the first write that works after a stretch of failures: the log says what the stretch lost
+    if (writes_.succeeded(unix_s)) spdlog::warn("writing works again: {}", writes_.summary());
+    return;
+  }
+  const double sim_s = metrics_.frames() > 0 ? metrics_.sim_time_s() : 0.0;
+  if (writes_.failed(file, error->what(), unix_s, sim_s)) {
+    // logged once per stretch: a full disk would otherwise fill the log (on the same disk) every second
+    spdlog::error("cannot write {}: {}; the metrics stay in memory, writes are retried (said again when they work)",
+                  file, error->what());
+  }
 }
 
 void MonitorNode::write_partial() {
   try {
     const RunSummary summary = metrics_.summary();
-    write_metrics_file(options_.out_dir, summary, metrics_, true);
+    write_metrics_file(options_.out_dir, summary, metrics_, true, writes_.json());
     ReportContext ctx = report_context("still running");
     ctx.partial = true;
     ctx.plot_note = "drawn at the end of the run";
     write_report(options_.out_dir, summary, metrics_, ctx);
+    note_write("metrics.json + report.md (partial)", nullptr);
   } catch (const std::exception& e) {
-    spdlog::warn("partial report: {}", e.what());
+    note_write("metrics.json + report.md (partial)", &e);
   }
 }
 
@@ -381,9 +399,14 @@ void MonitorNode::write_status(bool finished) {
   const double unix_s =
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   try {
-    write_file_atomic(options_.out_dir / "status.json", status_json(metrics_, ages, unix_s, finished).dump(2) + "\n");
+    // written as if it works: a status that lands ends a stretch of failures and says so itself
+    WriteHealth if_written = writes_;
+    if_written.succeeded(unix_s);
+    write_file_atomic(options_.out_dir / "status.json",
+                      status_json(metrics_, ages, unix_s, finished, if_written.json()).dump(2) + "\n");
+    note_write("status.json", nullptr);
   } catch (const std::exception& e) {
-    spdlog::warn("status: {}", e.what());
+    note_write("status.json", &e);
   }
 }
 
@@ -410,8 +433,10 @@ bool MonitorNode::finish(const std::string& end_reason) {
   const RunSummary summary = metrics_.summary();
   spdlog::info("finishing (2/4): writing metrics.json and timeseries.json");
   try {
-    write_data_files(options_.out_dir, summary, metrics_);
+    write_data_files(options_.out_dir, summary, metrics_, writes_.json());
+    note_write("metrics.json + timeseries.json", nullptr);
   } catch (const std::exception& e) {
+    note_write("metrics.json + timeseries.json", &e);
     spdlog::error("report: {}", e.what());
     ok = false;
   }

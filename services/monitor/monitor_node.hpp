@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <exception>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -19,6 +20,7 @@
 #include "picket/monitor/top_down.hpp"
 #include "picket/monitor/truth_source.hpp"
 #include "picket/monitor/video_recorder.hpp"
+#include "picket/monitor/write_health.hpp"
 #include "picket/scenario/scenario.hpp"
 #include "picket/wire/participant.hpp"
 #include "picket/wire/waitset.hpp"
@@ -67,6 +69,9 @@ class MonitorNode {
   void write_status(bool finished);
   void write_partial();
   void log_progress();
+  // records a write of `file` that failed (`error`) or worked (null), logging the start and end of a
+  // stretch of failures (a full disk)
+  void note_write(const char* file, const std::exception* error);
   ReportContext report_context(const std::string& end_reason) const;
 
   MonitorOptions options_;
@@ -100,6 +105,7 @@ class MonitorNode {
   std::unique_ptr<RobotMasks> masks_;  // the robots' own perception, for the mask tiles
   std::string mask_note_;              // what the mask tiles show
   int video_errors_{0};
+  WriteHealth writes_;  // what the monitor could not write, and when
 };
 
 }  // namespace picket::monitor

@@ -8,10 +8,14 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
 #include <iostream>
 #include <map>
 
@@ -129,6 +133,66 @@ json frame_line(const picket_msg_WorldTruth& w) {
           {"contacts", contacts}};
 }
 
+// The truth record's file: whole lines or nothing. A line the disk refuses (full: ENOSPC) is cut back to
+// the last whole line and counted, and the recorder goes on; the first line written again is
+// {"lost": {"frames", "claims", "from_t", "to_t", "error"}} (sim times of the frames lost), so the record
+// says where it has a hole. An ofstream would stay failed for good after one refused flush.
+class RecordFile {
+ public:
+  bool open(const std::string& path) {
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    return fd_ >= 0;
+  }
+  ~RecordFile() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  RecordFile() = default;
+  RecordFile(const RecordFile&) = delete;
+  RecordFile& operator=(const RecordFile&) = delete;
+  bool is_open() const { return fd_ >= 0; }
+
+  // one frame line (`t` its sim time) or claim line
+  void line(const std::string& text, bool frame, double t) {
+    if (lost_frames_ + lost_claims_ > 0) {
+      const json lost = {{"lost", {{"frames", lost_frames_}, {"claims", lost_claims_}, {"from_t", from_t_},
+                                   {"to_t", to_t_}, {"error", error_}}}};
+      if (!put(lost.dump() + "\n")) return count(frame, t);
+      std::fprintf(stderr, "picket-probe: writing the truth record again: %llu frames (sim %.2f-%.2f s) and %llu "
+                   "claims lost\n", static_cast<unsigned long long>(lost_frames_), from_t_, to_t_,
+                   static_cast<unsigned long long>(lost_claims_));
+      lost_frames_ = lost_claims_ = 0;
+    }
+    if (!put(text + "\n")) count(frame, t);
+  }
+
+ private:
+  bool put(const std::string& data) {
+    const off_t end = ::lseek(fd_, 0, SEEK_END);
+    const ssize_t n = ::write(fd_, data.data(), data.size());
+    if (n == static_cast<ssize_t>(data.size())) return true;
+    error_ = n < 0 ? std::strerror(errno) : "short write";
+    if (n > 0 && end >= 0 && ::ftruncate(fd_, end) != 0) error_ += "; the cut line could not be removed";
+    return false;
+  }
+  void count(bool frame, double t) {
+    if (lost_frames_ + lost_claims_ == 0) {
+      std::fprintf(stderr, "picket-probe: cannot write the truth record (%s): counting what is lost\n",
+                   error_.c_str());
+    }
+    if (frame) {
+      if (lost_frames_ == 0) from_t_ = t;
+      to_t_ = t;
+      ++lost_frames_;
+    } else {
+      ++lost_claims_;
+    }
+  }
+  int fd_{-1};
+  std::uint64_t lost_frames_{0}, lost_claims_{0};
+  double from_t_{0.0}, to_t_{0.0};
+  std::string error_;
+};
+
 // Reads sim/truth for `seconds` of wall time (forever when 0, until stopped); prints the first and last
 // frame's time and the last line (every robot's state) as one JSON object.
 int read_truth(double seconds, const std::string& out_path, picket::wire::ShutdownSignal& shutdown) {
@@ -138,10 +202,9 @@ int read_truth(double seconds, const std::string& out_path, picket::wire::Shutdo
   picket::wire::Reader<picket_msg_Claim> claims(participant, std::string(picket::wire::kFleetClaimsTopic),
                                                 picket::wire::Profile::kClaim);
   shutdown.attach(participant.handle(), reader.waitset());
-  std::ofstream out;
-  if (!out_path.empty()) {
-    out.open(out_path, std::ios::app);
-    if (!out) return answer({{"ok", false}, {"error", "cannot write " + out_path}});
+  RecordFile out;
+  if (!out_path.empty() && !out.open(out_path)) {
+    return answer({{"ok", false}, {"error", "cannot write " + out_path + ": " + std::strerror(errno)}});
   }
   const auto start = std::chrono::steady_clock::now();
   const auto deadline = start + std::chrono::duration<double>(seconds);
@@ -153,7 +216,7 @@ int read_truth(double seconds, const std::string& out_path, picket::wire::Shutdo
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (!samples.info(i).valid_data) continue;
       json line = frame_line(samples[i]);
-      if (out.is_open()) out << line.dump() << '\n';
+      if (out.is_open()) out.line(line.dump(), true, line["t"].get<double>());
       if (first.is_null()) first = line;
       last = std::move(line);
       ++frames;
@@ -167,15 +230,14 @@ int read_truth(double seconds, const std::string& out_path, picket::wire::Shutdo
         const char* name = cs[i].sightings._buffer[k].intruder;
         sees.push_back(name != nullptr ? name : "");
       }
-      out << json{{"claim", cs[i].robot_id},
-                  {"t", static_cast<double>(cs[i].sim_time_ns) * 1e-9},
-                  {"target", cs[i].target},
-                  {"mode", picket::wire::claim_mode_name(cs[i].mode)},
-                  {"sees", sees}}
-                 .dump()
-          << '\n';
+      out.line(json{{"claim", cs[i].robot_id},
+                    {"t", static_cast<double>(cs[i].sim_time_ns) * 1e-9},
+                    {"target", cs[i].target},
+                    {"mode", picket::wire::claim_mode_name(cs[i].mode)},
+                    {"sees", sees}}
+                   .dump(),
+               false, 0.0);
     }
-    if (out.is_open()) out.flush();
   }
   if (frames == 0) return answer({{"ok", false}, {"frames", 0}, {"error", "no sim/truth arrived"}});
   return answer({{"ok", true},

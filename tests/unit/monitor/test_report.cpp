@@ -14,6 +14,7 @@
 #include "picket/monitor/plot_runner.hpp"
 #include "picket/monitor/report.hpp"
 #include "picket/monitor/status_json.hpp"
+#include "picket/monitor/write_health.hpp"
 
 using namespace picket::monitor;
 using namespace picket::monitor::test;
@@ -199,5 +200,59 @@ TEST_CASE("a missing plot script is reported, not fatal", "[monitor][report]") {
   const PlotOutcome out = run_plot_script(dir / "nope.py", dir, std::chrono::seconds(5));
   CHECK_FALSE(out.ok);
   CHECK(out.note.find("does not exist") != std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("write failures (a full disk) are counted by file and stretch, and said once writing works", "[monitor][report]") {
+  WriteHealth w;
+  CHECK(w.json().is_null());
+  CHECK(w.summary().empty());
+  CHECK_FALSE(w.succeeded(99.0));  // nothing to recover from
+  CHECK(w.failed("status.json", "cannot write status.json.tmp (disk full?)", 100.0, 20.0));   // a stretch starts
+  CHECK_FALSE(w.failed("status.json", "cannot write status.json.tmp (disk full?)", 101.0, 21.0));
+  CHECK_FALSE(w.failed("metrics.json + report.md (partial)", "cannot write metrics.json.tmp", 102.0, 22.5));
+  CHECK(w.failing());
+  CHECK(w.json()["failing"] == true);
+  CHECK(w.summary().find("still failing") != std::string::npos);
+  CHECK(w.succeeded(104.5));
+  CHECK_FALSE(w.succeeded(105.0));  // once per stretch
+  const auto j = w.json();
+  CHECK(j["failing"] == false);
+  CHECK(j["failures"] == 3);
+  CHECK(j["stretches"] == 1);
+  CHECK(j["by_file"]["status.json"] == 2);
+  CHECK(j["first_failed_sim_s"].get<double>() == Approx(20.0));
+  CHECK(j["last_failed_sim_s"].get<double>() == Approx(22.5));
+  CHECK(j["recovered_unix"].get<double>() == Approx(104.5));
+  const std::string text = w.summary();
+  CHECK(text.find("3 writes failed") != std::string::npos);
+  CHECK(text.find("writing again 4.5 s after the first failure") != std::string::npos);
+  CHECK(w.failed("status.json", "again", 200.0, 80.0));  // a second stretch
+  CHECK(w.json()["stretches"] == 2);
+}
+
+TEST_CASE("status.json, metrics.json and report.md say what the monitor could not write", "[monitor][report]") {
+  const RunMetrics m = small_run();
+  WriteHealth w;
+  w.failed("status.json", "cannot write (disk full?)", 100.0, 1.0);
+  w.succeeded(103.0);
+  CHECK_FALSE(status_json(m, {}, 1.7e9, false).contains("writes"));
+  CHECK(status_json(m, {}, 1.7e9, false, w.json())["writes"]["failures"] == 1);
+  ReportContext ctx;
+  CHECK(report_markdown(m.summary(), m, ctx).find("Writes failed") == std::string::npos);
+  ctx.writes_note = w.summary();
+  CHECK(report_markdown(m.summary(), m, ctx).find("**Writes failed**: 1 writes failed (status.json 1)") !=
+        std::string::npos);
+  const auto dir = std::filesystem::temp_directory_path() / ("picket-writes-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  write_metrics_file(dir, m.summary(), m, true, w.json());
+  std::ifstream f(dir / "metrics.json");
+  const auto j = nlohmann::json::parse(f);
+  CHECK(j["writes"]["by_file"]["status.json"] == 1);
+  // a write that cannot happen leaves the file as it was, and no temporary behind
+  CHECK_THROWS(write_file_atomic(dir / "missing" / "metrics.json", "x"));
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  CHECK(files == 1);
   std::filesystem::remove_all(dir);
 }

@@ -315,7 +315,14 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
     if (!f) throw std::runtime_error("cannot write " + tmp.string());
     f << text;
     f.flush();
-    if (!f) throw std::runtime_error("cannot write " + tmp.string() + " (disk full?)");
+    if (!f) {
+      // a full disk: the cut temporary goes (it would hold the space the next write needs); the file
+      // itself keeps what it had
+      f.close();
+      std::error_code rm;
+      std::filesystem::remove(tmp, rm);
+      throw std::runtime_error("cannot write " + tmp.string() + " (disk full?)");
+    }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
@@ -326,15 +333,16 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
 }
 
 void write_metrics_file(const std::filesystem::path& run_dir, const RunSummary& summary, const RunMetrics& metrics,
-                        bool partial) {
+                        bool partial, const nlohmann::json& writes) {
   std::filesystem::create_directories(run_dir);
-  write_file_atomic(run_dir / "metrics.json",
-                    metrics_json(summary, metrics, partial).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
-                        "\n");
+  nlohmann::json j = metrics_json(summary, metrics, partial);
+  if (!writes.is_null()) j["writes"] = writes;
+  write_file_atomic(run_dir / "metrics.json", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
-void write_data_files(const std::filesystem::path& run_dir, const RunSummary& summary, const RunMetrics& metrics) {
-  write_metrics_file(run_dir, summary, metrics, false);
+void write_data_files(const std::filesystem::path& run_dir, const RunSummary& summary, const RunMetrics& metrics,
+                      const nlohmann::json& writes) {
+  write_metrics_file(run_dir, summary, metrics, false, writes);
   write_file_atomic(run_dir / "timeseries.json", timeseries_json(metrics).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 

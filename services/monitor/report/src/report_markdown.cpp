@@ -484,6 +484,7 @@ std::string report_markdown(const RunSummary& s, const RunMetrics& m, const Repo
       << " s); the monitor has not written its end. If it stays like this, the monitor was stopped or killed "
          "before the run ended.\n\n";
   }
+  if (!ctx.writes_note.empty()) o << "**Writes failed**: " << md_escape(ctx.writes_note) << ".\n\n";
   section_summary(o, s, m, ctx);
   o << plot_if(ctx, "trajectories.png", "top-down trajectories: arena, obstacles, robots' and intruders' paths");
   if (ctx.plots.empty()) o << "*No plots: " << (ctx.plot_note.empty() ? "the plot script wrote none" : ctx.plot_note) << ".*\n\n";

@@ -7,7 +7,7 @@
 namespace picket::monitor {
 
 nlohmann::json status_json(const RunMetrics& m, const std::map<std::uint32_t, double>& claim_age_s,
-                           double written_unix, bool finished) {
+                           double written_unix, bool finished, const nlohmann::json& writes) {
   nlohmann::json out = {{"written_unix", written_unix}, {"frames", m.frames()}, {"finished", finished}};
   auto put = [](nlohmann::json& o, const char* key, double v) {
     if (std::isfinite(v)) o[key] = v;
@@ -48,6 +48,7 @@ nlohmann::json status_json(const RunMetrics& m, const std::map<std::uint32_t, do
   }
   out["robots"] = robots;
   out["refused_by_robots"] = m.claim_counts().refused_by_robots_total();
+  if (!writes.is_null()) out["writes"] = writes;
   return out;
 }
 

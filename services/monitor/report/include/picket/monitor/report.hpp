@@ -24,6 +24,7 @@ struct ReportContext {
   std::string video_note;                // a word on the video (frames, codec, or why none)
   bool partial{false};                   // the run is still going, or the monitor was stopped before its end
   std::string mask_note;                 // what the video's mask tiles show
+  std::string writes_note;               // what the monitor could not write (WriteHealth::summary), or empty
 };
 
 // metrics.json: collisions, coverage, rtf, latency_ms, centering, selection_agreement, follow,
@@ -42,12 +43,14 @@ std::string report_markdown(const RunSummary& summary, const RunMetrics& metrics
 // std::runtime_error naming the path when it cannot.
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 
-// Writes metrics.json alone into `run_dir` (atomically), marked partial or not.
+// Writes metrics.json alone into `run_dir` (atomically), marked partial or not; `writes` (WriteHealth::json,
+// what the monitor could not write) goes in as "writes" when not null.
 void write_metrics_file(const std::filesystem::path& run_dir, const RunSummary& summary, const RunMetrics& metrics,
-                        bool partial);
+                        bool partial, const nlohmann::json& writes = nullptr);
 
 // Writes metrics.json (final) and timeseries.json into `run_dir` (created if missing).
-void write_data_files(const std::filesystem::path& run_dir, const RunSummary& summary, const RunMetrics& metrics);
+void write_data_files(const std::filesystem::path& run_dir, const RunSummary& summary, const RunMetrics& metrics,
+                      const nlohmann::json& writes = nullptr);
 
 // Writes report.md into `run_dir`.
 void write_report(const std::filesystem::path& run_dir, const RunSummary& summary, const RunMetrics& metrics,
