@@ -378,3 +378,51 @@ def verdict_table(rows):
             out.append(f"| {r['n']} | {t} | {r['fault']} | {r['targets']} | {c['check']} | {c['robot']} | {v} | "
                        f"{bound} | {c['detail']} |")
     return "\n".join(out) + "\n"
+
+
+def check_disk_full(record, fill, heal, metrics_before, metrics_after, status_after, alive):
+    """a full disk crashes nothing and loses only what could not be written: every process still
+    alive (`alive`: name -> bool); the truth record's hole is marked ({"lost": ...} line after the heal)
+    and the frames around it show the sim stepping and every robot answering through it (frame numbers
+    and answered counts grew across the hole); the monitor's metrics.json still parsed while full
+    (metrics_before: read before the fill; metrics_after: after the heal, counting at least the frames
+    before plus those of the hole: they were kept in memory), and its status says its writes failed and
+    work again"""
+    problems, seen = [], []
+    dead = sorted(n for n, ok in alive.items() if not ok)
+    if dead:
+        problems.append(f"dead: {', '.join(dead)}")
+    lost = [r["lost"] for o, r in record if "lost" in r and o >= fill["truth_offset"]]
+    frames = [r for o, r in record if "robots" in r]
+    before = [fr for fr in frames if fr.get("rx", 0) < fill["wall"]]
+    after = window(record, heal) if frames else []
+    if not lost:
+        problems.append("no 'lost' mark in the truth record")
+    else:
+        seen.append(f"truth record: {sum(x['frames'] for x in lost)} frames lost (sim {lost[0]['from_t']:.1f}-"
+                    f"{lost[-1]['to_t']:.1f} s, {lost[0]['error']})")
+    if before and after:
+        b, a = before[-1], after[0]
+        seen.append(f"sim frames {b['frame']} -> {a['frame']} across the hole")
+        if a["frame"] <= b["frame"]:
+            problems.append("the sim did not step through the full disk")
+        stalled = [k for k, row in b["robots"].items() if k in a["robots"] and a["robots"][k][5] <= row[5]]
+        if stalled:
+            problems.append(f"robots {stalled} answered nothing through it")
+    else:
+        problems.append("no frames before the fill or after the heal")
+    if metrics_before is None or metrics_after is None:
+        problems.append("metrics.json did not parse " + ("while full" if metrics_before is None else "after"))
+    else:
+        hole = sum(x["frames"] for x in lost)
+        fb, fa = metrics_before.get("frames", 0), metrics_after.get("frames", 0)
+        seen.append(f"monitor frames {fb} -> {fa}")
+        if fa < fb + hole:
+            problems.append(f"the monitor counts {fa} frames, fewer than {fb} + the {hole} of the hole")
+    w = (status_after or {}).get("writes")
+    if not w or not w.get("failures") or w.get("failing"):
+        problems.append(f"the monitor's status does not say its writes failed and work again: {w}")
+    else:
+        seen.append(f"monitor: {w['failures']} writes failed ({', '.join(f'{k} {v}' for k, v in w['by_file'].items())})")
+    return {"check": "disk full loses only what it could not write", "robot": "all", "ok": not problems,
+            "detail": "; ".join(seen + problems)}
