@@ -445,6 +445,9 @@ def wait_for_monitor(run, mon, force, out=sys.stdout):
 
 
 def cmd_down(args):
+    if args.force and os.geteuid() == 0:  # dead fleets' namespaces (a test killed at its ctest TIMEOUT)
+        for ns in netns.remove_stray():
+            print(f"picket down: removed stray namespace {ns} (no process left in its fleet)")
     run = current_run()
     procs = load_procs(run)
     live = live_records(procs)

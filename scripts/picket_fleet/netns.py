@@ -8,8 +8,10 @@ fault in place (or heals it) for every host at the same instant; tc tbf on a vet
 scripts/fault_netns for what this kernel lets us do."""
 
 import os
+import re
 import shutil
 import subprocess
+import time
 
 from .runs import DDS_CONFIG, UserError
 
@@ -113,6 +115,43 @@ def destroy(net):
             if h["ns"] in existing_namespaces():
                 left.append(h["ns"])
     return left
+
+
+FLEET_NS = re.compile(r"^pk([0-9a-f]+)-(hub|sim|monitor|r\d+)$")
+STRAY_AGE_S = float(os.environ.get("PICKET_STRAY_NS_AGE_S", "120"))  # this old, no process in any: dead
+
+
+def stray_fleets(min_age_s=STRAY_AGE_S):
+    """{short: [namespaces]} of dead fleets: every namespace of the fleet (pk<short>-*) holds no process
+    and was made more than `min_age_s` ago (a fleet being started right now has empty ones too). What a
+    kill -9 of the command line or of a test left (ctest kills a test at its TIMEOUT)."""
+    fleets = {}
+    for ns in existing_namespaces():
+        m = FLEET_NS.match(ns)
+        if m:
+            fleets.setdefault(m.group(1), []).append(ns)
+    now = time.time()
+    out = {}
+    for short, names in fleets.items():
+        try:
+            young = any(now - os.stat(f"/run/netns/{n}").st_mtime < min_age_s for n in names)
+        except OSError:
+            young = True
+        if young:
+            continue
+        if all(not sh("ip", "netns", "pids", n, check=False).stdout.strip() for n in names):
+            out[short] = sorted(names)
+    return out
+
+
+def remove_stray(min_age_s=STRAY_AGE_S):
+    """deletes the namespaces of dead fleets (stray_fleets); returns the names deleted"""
+    gone = []
+    for names in stray_fleets(min_age_s).values():
+        for n in names:
+            if sh("ip", "netns", "del", n, check=False).returncode == 0:
+                gone.append(n)
+    return gone
 
 
 def parallel(jobs):

@@ -16,7 +16,7 @@ set_tests_properties(fault_netns_loss_partition_heal PROPERTIES
   LABELS fault RUN_SERIAL TRUE TIMEOUT 120 SKIP_RETURN_CODE 77)
 # picket fault on a fleet in namespaces: every fault of the list, its invariant, heal; a nemesis run; 30 %
 # loss on every link against the lossless run (coverage, collisions)
-foreach(t test_fault_cli test_nemesis test_loss_coverage test_disk_full)
+foreach(t test_fault_cli test_nemesis test_loss_coverage test_disk_full test_cleanup)
   add_test(NAME fault_${t} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py)
   set_tests_properties(fault_${t} PROPERTIES LABELS fault RUN_SERIAL TRUE TIMEOUT 600 SKIP_RETURN_CODE 77
     ENVIRONMENT "PICKET_BUILD_DIR=${PROJECT_BINARY_DIR};CYCLONEDDS_URI=file://${PICKET_DDS_CONFIG}")
@@ -24,3 +24,4 @@ endforeach()
 set_tests_properties(fault_test_loss_coverage PROPERTIES TIMEOUT 300)
 # a full disk (a tmpfs the test mounts for the runs folder): no namespaces, a few minutes at most
 set_tests_properties(fault_test_disk_full PROPERTIES TIMEOUT 240)
+set_tests_properties(fault_test_cleanup PROPERTIES TIMEOUT 240)
