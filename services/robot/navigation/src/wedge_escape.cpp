@@ -52,6 +52,27 @@ bool WedgeEscape::wedged() const {
   return asked && moved < config_.min_progress_m && turned < config_.min_turn_rad;
 }
 
+int WedgeEscape::pushed() const {
+  if (config_.push_speed_m_s <= 0.0 || history_.size() < 2) return 0;
+  const Sample& last = history_.back();
+  double sideways = 0.0;  // metres, + = to the robot's left, summed frame by frame
+  double span = 0.0;
+  for (std::size_t i = history_.size() - 1; i > 0; --i) {
+    const Sample& a = history_[i - 1];
+    const Sample& b = history_[i];
+    if (last.t_s - a.t_s > config_.push_window_s + 1e-9) break;
+    if (!a.has_pose || !b.has_pose) return 0;
+    // the heading halfway through the step: an arc's chord is along it
+    const double yaw = a.pose.yaw_rad + 0.5 * wrap_angle(b.pose.yaw_rad - a.pose.yaw_rad);
+    sideways += -std::sin(yaw) * (b.pose.x_m - a.pose.x_m) + std::cos(yaw) * (b.pose.y_m - a.pose.y_m);
+    span = last.t_s - a.t_s;
+  }
+  if (span < 0.5 * config_.push_window_s) return 0;
+  const double speed = sideways / span;
+  if (std::abs(speed) <= config_.push_speed_m_s) return 0;
+  return speed > 0.0 ? 1 : -1;
+}
+
 std::optional<EscapeCommand> WedgeEscape::update(double sim_time_s, bool has_pose, const Pose& pose,
                                                  const SonarScan& scan, const std::vector<LocalPoint>& points,
                                                  double goal_heading_rad, const BodyGeometry& body,
@@ -78,8 +99,13 @@ std::optional<EscapeCommand> WedgeEscape::update(double sim_time_s, bool has_pos
 
   if (phase_ == Phase::kNone) {
     const bool touching = touching_since_s_ >= 0.0 && sim_time_s - touching_since_s_ >= config_.touch_s;
-    if (!touching && !wedged()) return std::nullopt;
-    side_ = open_side(points, goal_heading_rad, body, planner);
+    // the pose this frame is not in the history yet (commanded() adds it): judge with it
+    history_.push_back({sim_time_s, has_pose, pose, 0.0, 0.0});
+    const int push = pushed();
+    history_.pop_back();
+    if (!touching && push == 0 && !wedged()) return std::nullopt;
+    // pushed: the body is on the other side, whatever the sensors say is open
+    side_ = push != 0 ? push : open_side(points, goal_heading_rad, body, planner);
     phase_ = Phase::kBackOff;
     phase_start_s_ = sim_time_s;
     ++escapes_;

@@ -127,7 +127,7 @@ constexpr std::array<Key<PlannerConfig>, 19> kPlannerKeys{{
      "headings farther than this from ahead: turn without driving, rad"},
 }};
 
-constexpr std::array<Key<EscapeConfig>, 14> kEscapeKeys{{
+constexpr std::array<Key<EscapeConfig>, 16> kEscapeKeys{{
     {"window_s", &EscapeConfig::window_s, above(0.0), "progress is judged over this much sim time, s"},
     {"min_progress_m", &EscapeConfig::min_progress_m, at_least(0.0), "moving less than this while asking to move, m"},
     {"min_turn_rad", &EscapeConfig::min_turn_rad, at_least(0.0), "and turning less than this: no progress, rad"},
@@ -142,6 +142,9 @@ constexpr std::array<Key<EscapeConfig>, 14> kEscapeKeys{{
     {"turn_rad_s", &EscapeConfig::turn_rad_s, above(0.0), "at this rate, rad/s"},
     {"done_clearance_m", &EscapeConfig::done_clearance_m, at_least(0.0), "the turn ends once this is free ahead, m"},
     {"rear_stop_m", &EscapeConfig::rear_stop_m, at_least(0.0), "no reversing with obstacles this near behind, m"},
+    {"push_speed_m_s", &EscapeConfig::push_speed_m_s, at_least(0.0),
+     "moving sideways faster than this (a body pushes the robot) starts an escape; 0 = off, m/s"},
+    {"push_window_s", &EscapeConfig::push_window_s, above(0.0), "sideways speed is judged over this long, s"},
 }};
 
 constexpr std::array<Key<ExplorerConfig>, 8> kExplorerKeys{{

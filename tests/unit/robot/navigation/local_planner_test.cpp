@@ -156,6 +156,44 @@ TEST_CASE("escape: a sonar that touches for half a second starts an escape even 
   CHECK(t < 0.7);
 }
 
+TEST_CASE("escape: a robot pushed sideways (a body no sensor sees) escapes toward the side it is pushed to",
+          "[navigation]") {
+  const BodyGeometry body;
+  const PlannerConfig planner;
+  const SonarScan scan = test::clear_scan();  // nothing echoes: the body meets it at a grazing angle
+  for (const double push : {0.25, -0.25}) {
+    INFO("sideways speed " << push << " m/s");
+    WedgeEscape escape;
+    // driving forward at 0.3 m/s (it moves: not wedged), facing +y, while sliding sideways
+    double x = 0.0;
+    double y = 0.0;
+    std::optional<EscapeCommand> cmd;
+    double t = 0.0;
+    for (int k = 0; k < 20 && !cmd; ++k, t += 0.064) {
+      cmd = escape.update(t, true, {x, y, kPi / 2}, scan, {}, 0.0, body, planner);
+      if (!cmd) escape.commanded(0.3, 0.0);
+      y += 0.3 * 0.064;
+      x -= push * 0.064;  // facing +y, the robot's left is -x
+    }
+    REQUIRE(cmd);
+    CHECK(t < 0.6);                              // within a few frames
+    CHECK(cmd->speed_m_s < 0.0);                 // backing off ...
+    CHECK(cmd->turn_rad_s * push > 0.0);         // ... turning toward the side it is pushed to, away from the body
+  }
+  // driving an arc at full turn (the chord lies along the mid heading): not pushed
+  WedgeEscape arc;
+  double yaw = 0.0;
+  Pose p{0.0, 0.0, 0.0};
+  for (int k = 0; k < 40; ++k) {
+    CHECK_FALSE(arc.update(0.064 * k, true, p, scan, {}, 0.0, body, planner));
+    arc.commanded(0.45, 1.4);
+    const double next = yaw + 1.4 * 0.064;
+    const double r = 0.45 / 1.4;
+    p = {p.x_m + r * (std::sin(next) - std::sin(yaw)), p.y_m - r * (std::cos(next) - std::cos(yaw)), next};
+    yaw = next;
+  }
+}
+
 TEST_CASE("explorer: prefers open, unvisited space to where it has been", "[navigation]") {
   Explorer explorer;
   const BodyGeometry body;

@@ -1,5 +1,5 @@
 // never wedged: a robot that asks to move but makes no progress (or whose sonar says it touches
-// something) for about a second backs off and turns toward the open side
+// something, or that is pushed sideways) for about a second backs off and turns toward the open side
 #pragma once
 
 #include <deque>
@@ -26,6 +26,12 @@ struct EscapeConfig {
   double turn_rad_s{1.0};          // at this rate
   double done_clearance_m{0.8};    // the turn ends early once this much is free ahead
   double rear_stop_m{0.1};         // no reversing when remembered obstacles are this near behind
+  // pushed: a differential-drive robot cannot move sideways by itself, so sideways motion of its
+  // measured pose means a body touches it (a moving obstacle, a teammate), even one no sonar
+  // echoes (met at a grazing angle) and the camera is too near to range; the robot escapes to
+  // the side it is pushed toward, away from the body. 0 turns the detector off.
+  double push_speed_m_s{0.06};     // mean sideways speed above this ...
+  double push_window_s{0.3};       // ... over this much sim time: pushed
 };
 
 // The escape command for one frame, when one is running.
@@ -61,6 +67,8 @@ class WedgeEscape {
     double turn_rad_s;
   };
   bool wedged() const;
+  // +1 pushed toward the left, -1 toward the right, 0 not pushed (over the last push_window_s)
+  int pushed() const;
   EscapeConfig config_;
   std::deque<Sample> history_;
   double touching_since_s_{-1.0};
