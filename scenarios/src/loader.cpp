@@ -89,6 +89,10 @@ std::string read_body_name(const Value& value) {
     return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
   });
   if (!valid) value.expected("a name of letters, digits and '_'");
+  if (name.size() > kMaxBodyNameLength) {
+    value.expected("a name of at most " + std::to_string(kMaxBodyNameLength) + " characters (it has " +
+                   std::to_string(name.size()) + "): intruder names travel in bounded wire strings");
+  }
   return name;
 }
 

@@ -27,7 +27,7 @@ constexpr auto kLogEvery = std::chrono::seconds(2);
 
 ClaimIntake::ClaimIntake(const wire::Participant& p)
     : presence_(p, std::string(wire::kFleetRobotsTopic), wire::Profile::kPresence),
-      claims_(p, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim),
+      claims_(p, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim, gate_.filter()),
       worker_([this] { run(); }) {}
 
 ClaimIntake::~ClaimIntake() {
@@ -78,37 +78,20 @@ std::optional<ParticipantKey> ClaimIntake::sender_of(dds_entity_t reader, dds_in
 
 void ClaimIntake::drain_presence() {
   static Clock::time_point last_log{};
-  for (;;) {
-    auto samples = presence_.take(kTake);
-    if (samples.empty()) return;
-    std::vector<dds_instance_handle_t> alive;
-    bool have_alive = false;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      if (!samples.info(i).valid_data) continue;
-      const std::uint32_t id = samples[i].robot_id;
-      const dds_instance_handle_t writer = samples.info(i).publication_handle;
-      const auto sender = sender_of(presence_.handle(), writer);
-      if (!sender) continue;
-      bool owner_alive = false;
-      if (const auto w = ownership_.owner_writer(id)) {
-        if (!have_alive) {
-          alive = presence_.matched_publications();
-          have_alive = true;
-        }
-        owner_alive = std::find(alive.begin(), alive.end(), *w) != alive.end();
-      }
-      if (!ownership_.add_presence(id, *sender, owner_alive, writer) && Clock::now() - last_log > kLogEvery) {
-        last_log = Clock::now();
-        spdlog::warn("claims: a second participant announced live robot {}; its claims will not be credited", id);
-      }
-    }
-  }
+  gate_.take_presence(presence_, [](std::uint32_t id, const ParticipantKey&) {
+    if (Clock::now() - last_log <= kLogEvery) return;
+    last_log = Clock::now();
+    spdlog::warn("claims: a second participant announced live robot {}; its claims will not be credited", id);
+  });
 }
 
 void ClaimIntake::drain_claims() {
   static Clock::time_point last_log{};
   std::vector<ClaimSample> credited;
   std::vector<std::pair<std::uint32_t, std::string>> refused;
+  // refused on arrival by the reader's filter (a known writer claiming an id another participant owns):
+  // counted first; they never took a place in the reader's history
+  for (const auto& [id, n] : gate_.take_filtered().not_owner) refused.insert(refused.end(), n, {id, "not_owner"});
   for (;;) {
     auto samples = claims_.take(kTake);
     if (samples.empty()) break;
@@ -124,8 +107,9 @@ void ClaimIntake::drain_claims() {
         refused.emplace_back(msg.robot_id, "unknown_writer");
         continue;
       }
+      gate_.learn_writer(samples.info(i).publication_handle, *sender);  // its next samples: judged on arrival
       ClaimSample claim = to_claim(msg);
-      switch (ownership_.judge(claim.robot_id, *sender)) {
+      switch (gate_.judge(claim.robot_id, *sender)) {
         case ClaimOwnership::Verdict::kCredit: credited.push_back(std::move(claim)); break;
         case ClaimOwnership::Verdict::kNotOwner: refused.emplace_back(claim.robot_id, "not_owner"); break;
         case ClaimOwnership::Verdict::kNoPresence:
@@ -156,7 +140,7 @@ void ClaimIntake::judge_waiting(bool expire_all) {
   std::deque<Waiting> still;
   const auto now = Clock::now();
   for (auto& w : waiting_) {
-    const auto verdict = ownership_.judge(w.claim.robot_id, w.sender);
+    const auto verdict = gate_.judge(w.claim.robot_id, w.sender);
     if (verdict == ClaimOwnership::Verdict::kCredit) {
       credited.push_back(std::move(w.claim));
     } else if (verdict == ClaimOwnership::Verdict::kNotOwner) {

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "fleet.h"
-#include "picket/common/claim_ownership.hpp"
+#include "picket/common/claim_gate.hpp"
 #include "picket/monitor/truth_frame.hpp"
 #include "picket/wire/participant.hpp"
 
@@ -56,9 +56,10 @@ class ClaimIntake {
   void judge_waiting(bool expire_all);
   std::optional<ParticipantKey> sender_of(dds_entity_t reader, dds_instance_handle_t publication);
 
+  // who owns each id (whose claims count); its filter on claims_ runs on Cyclone's threads: declared first
+  common::ClaimGate gate_{false};
   wire::Reader<picket_msg_RobotPresence> presence_;
   wire::Reader<picket_msg_Claim> claims_;
-  ClaimOwnership ownership_;
   std::map<dds_instance_handle_t, ParticipantKey> senders_;      // writer -> participant, cached
   std::deque<Waiting> waiting_;  // claims from a robot whose presence has not arrived yet
 

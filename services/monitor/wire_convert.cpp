@@ -96,7 +96,8 @@ ClaimSample to_claim(const picket_msg_Claim& m) {
   c.robot_refused = {{"frames_not_the_sim", r.frames_not_the_sim}, {"frames_before_sim", r.frames_before_sim},
                      {"unknown_writer", r.unknown_writer},         {"events_foreign", r.events_foreign},
                      {"claims_not_owner", r.claims_not_owner},     {"claims_no_presence", r.claims_no_presence},
-                     {"claims_unknown_writer", r.claims_unknown_writer}};
+                     {"claims_unknown_writer", r.claims_unknown_writer},
+                     {"claims_malformed", r.claims_malformed}};
   c.sightings.reserve(m.sightings._length);
   for (std::uint32_t i = 0; i < m.sightings._length; ++i) {
     const picket_msg_Sighting& s = m.sightings._buffer[i];

@@ -12,7 +12,7 @@ add_subdirectory(policy)
 # ---------------------------------------------------------------------------------------------
 add_library(picket_robot_node STATIC node/src/robot_node.cpp node/src/robot_wire.cpp node/src/frame_source.cpp)
 target_include_directories(picket_robot_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/node/include)
-target_link_libraries(picket_robot_node PUBLIC picket_policy picket_wire picket_scenario picket_common)
+target_link_libraries(picket_robot_node PUBLIC picket_policy picket_wire picket_scenario picket_common_dds)
 picket_add_flags(picket_robot_node)
 
 add_executable(picket-robot main.cpp)

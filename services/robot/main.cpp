@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
     const picket::robot::PolicyConfig config =
         config_path.empty() ? picket::robot::PolicyConfig{} : picket::robot::load_policy_config(config_path);
     policy = picket::robot::make_policy(options.policy, config);
+    for (const auto& c : config.perception.colour_classes) options.colour_classes.push_back(c.name);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return kExitUsage;

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "picket/wire/log.hpp"
+#include "picket/wire/sample.hpp"
 #include "picket/wire/participant.hpp"
 #include "picket/wire/waitset.hpp"
 
@@ -63,7 +64,7 @@ int main(int argc, char** argv) {
     bool active = false;
     auto publish = [&] {
       picket_msg_IntruderOverride o{};
-      o.name = const_cast<char*>(intruder.c_str());
+      wire::assign(o.name, intruder);
       o.active = active;
       o.left_rad_s = forward - turn;
       o.right_rad_s = forward + turn;

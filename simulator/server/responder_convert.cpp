@@ -10,7 +10,7 @@ picket_msg_RobotPresence to_presence(std::uint32_t robot_id, std::uint64_t sessi
   p.robot_id = robot_id;
   p.session = session;
   p.pid = pid;
-  p.policy = wire::borrow(policy);
+  wire::assign(p.policy, policy);
   return p;
 }
 

@@ -123,7 +123,7 @@ int presence(std::uint32_t id, std::size_t expect, double timeout_s, bool hold) 
   p.session = static_cast<std::uint64_t>(::getpid());
   p.pid = static_cast<std::uint32_t>(::getpid());
   const std::string policy = "probe";
-  p.policy = wire::borrow(policy);
+  wire::assign(p.policy, policy);
   writer.write(p);
   std::printf("ready\n");
   std::fflush(stdout);

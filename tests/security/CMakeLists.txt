@@ -45,3 +45,26 @@ endif()
 
 # the robots' own refusal counts as the monitor sums them (pure)
 picket_add_test(NAME test_robot_refusals SOURCES test_robot_refusals.cpp LIBS picket_metrics picket_report LABELS security)
+
+# a robot's size check of teammates' claims (claims_malformed), pure
+picket_add_test(NAME test_claim_malformed SOURCES test_claim_malformed.cpp LIBS picket_robot_node LABELS security)
+
+# ClaimGate (services/common): presence intake and the claims filter, over DDS in one process
+picket_add_test(NAME test_claim_gate SOURCES test_claim_gate.cpp LIBS picket_common_dds picket_test_support
+  LABELS security)
+
+# the IDL bounds against a participant writing an unbounded twin of the fleet's types (DDS only)
+idlc_generate(TARGET picket_unbounded_twin FILES unbounded_twin.idl DEFAULT_EXTENSIBILITY final)
+picket_add_test(NAME test_idl_bounds SOURCES test_idl_bounds.cpp
+  LIBS picket_wire picket_test_support picket_unbounded_twin LABELS security)
+
+# a claims flood (>= 1 kHz for a live robot's id and for a fake id) against robots and the monitor's intake
+if(TARGET picket-sim AND TARGET picket-robot)
+  picket_add_test(NAME test_claims_flood SOURCES test_claims_flood.cpp
+    ${PROJECT_SOURCE_DIR}/tests/integration/sim/sim_harness.cpp
+    ${PROJECT_SOURCE_DIR}/services/monitor/claim_intake.cpp ${PROJECT_SOURCE_DIR}/services/monitor/wire_convert.cpp
+    LIBS picket_wire picket_test_support picket_common_dds picket_metrics spdlog::spdlog LABELS security SERIAL)
+  target_include_directories(test_claims_flood PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration/sim
+    ${PROJECT_SOURCE_DIR}/services/monitor)
+  add_dependencies(test_claims_flood picket-sim picket-robot)
+endif()

@@ -15,6 +15,8 @@
 #include <thread>
 #include <vector>
 
+#include "forger.hpp"
+#include "picket/wire/sample.hpp"
 #include "sim_harness.hpp"
 
 using namespace picket::testing;
@@ -42,7 +44,7 @@ struct Robot1Claims {
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (!s.info(i).valid_data || s[i].robot_id != 1 || !genuine(s.info(i))) continue;
       ++claims;
-      const std::string target = s[i].target != nullptr ? s[i].target : "";
+      const std::string target = s[i].target;
       if (target == "blue" && s[i].mode == picket_msg_MODE_PURSUE) ++pursuing_blue;
       if (target == "blue" && std::isfinite(s[i].target_distance_m)) {
         closest_m = std::min(closest_m, static_cast<double>(s[i].target_distance_m));
@@ -73,18 +75,12 @@ TEST_CASE("robot: forged teammate claims from a second participant change nothin
   INFO("robot 1 log:\n" << read_file(dir + "/robot1.log"));
 
   // the forger: another participant (another process as far as DDS can tell)
-  picket::wire::Participant forger_participant;
+  Forger forging;
+  const picket::wire::Participant& forger_participant = forging.participant();
   picket::wire::Writer<picket_msg_Claim> forger(forger_participant, std::string(picket::wire::kFleetClaimsTopic),
                                                 picket::wire::Profile::kClaim);
   // only claims written by the forger's participant are forged; the robot's own come from elsewhere
-  dds_guid_t g{};
-  REQUIRE(dds_get_guid(forger_participant.handle(), &g) == DDS_RETCODE_OK);
-  picket::wire::Guid forger_guid{};
-  std::copy(std::begin(g.v), std::end(g.v), forger_guid.begin());
-  auto genuine = [&](const dds_sample_info_t& info) {
-    const auto who = claims.reader.publication_identity(info.publication_handle);
-    return who && who->participant != forger_guid;
-  };
+  auto genuine = [&](const dds_sample_info_t& info) { return forging.genuine(claims.reader, info); };
 
   // robot 1 is up and deciding before the forgery starts (robot 2's presence is known by then)
   const auto up_deadline = std::chrono::steady_clock::now() + 20s;
@@ -103,15 +99,14 @@ TEST_CASE("robot: forged teammate claims from a second participant change nothin
   fake2.announce();
 
   picket_msg_Sighting blue{};
-  std::string blue_name = "blue";
-  blue.intruder = blue_name.data();
+  picket::wire::assign(blue.intruder, "blue");
   blue.pixels_left = 4000;
   blue.pixels_right = 4000;
   blue.distance_m = 0.6F;
   blue.bearing_rad = 0.0F;
   picket_msg_Claim c{};
   c.mode = picket_msg_MODE_PURSUE;
-  c.target = blue_name.data();
+  picket::wire::assign(c.target, "blue");
   c.target_distance_m = 0.6F;
   c.target_bearing_rad = 0.0F;
   c.has_pose = true;

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "forger.hpp"
 #include "sim_harness.hpp"
 
 using namespace picket::testing;
@@ -54,7 +55,7 @@ struct ClaimWatch {
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (!s.info(i).valid_data || s[i].robot_id != 1) continue;
       ++claims;
-      if (s[i].target != nullptr && std::string(s[i].target) == "green") ++green;
+      if (std::string(s[i].target) == "green") ++green;
       for (std::uint32_t k = 0; k < s[i].sightings._length; ++k) {
         const char* who = s[i].sightings._buffer[k].intruder;
         if (who != nullptr && std::string(who) == "green") ++green;
@@ -84,7 +85,8 @@ TEST_CASE("robot: forged RGB-D frames from a second participant change nothing a
   CHECK_THAT(read_file(dir + "/robot.log"), Catch::Contains("following the simulator participant"));
 
   // the forger: another participant (another process as far as DDS can tell) on robot 1's camera topic
-  picket::wire::Participant forger_participant;
+  Forger forging;
+  const picket::wire::Participant& forger_participant = forging.participant();
   picket::wire::Writer<picket_msg_RgbdFrame> forger(forger_participant, picket::wire::rgbd_topic(1),
                                                     picket::wire::Profile::kSensor);
   constexpr int kW = 160, kH = 120;

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "process.hpp"
+#include "probe_lines.hpp"
 
 using namespace picket::testing;
 using namespace std::chrono_literals;
@@ -106,22 +107,6 @@ std::size_t file_size(const std::string& path) {
   return ::stat(path.c_str(), &sb) == 0 ? static_cast<std::size_t>(sb.st_size) : 0;
 }
 
-std::map<std::string, std::string> parse(const std::string& text) {
-  std::map<std::string, std::string> out;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto sp = line.find(' ');
-    if (sp != std::string::npos) out[line.substr(0, sp)] = line.substr(sp + 1);
-  }
-  return out;
-}
-
-long num(const std::map<std::string, std::string>& m, const std::string& key) {
-  const auto it = m.find(key);
-  if (it == m.end()) FAIL("probe printed no '" << key << "'");
-  return std::stol(it->second);
-}
 
 struct FleetGuard {
   std::string runs_dir;
@@ -204,14 +189,14 @@ TEST_CASE("picket up --secure: every process has its own identity, add issues on
   std::this_thread::sleep_for(6s);
   outsider.signal(SIGTERM);
   REQUIRE(outsider.wait(20s) == 0);
-  const auto seen = parse(read_file(runs + "/outsider.log"));
+  const auto seen = parse_probe_lines(read_file(runs + "/outsider.log"));
   INFO("outsider:\n" << read_file(runs + "/outsider.log"));
   CHECK(seen.at("wheels_writer") == "created");
-  CHECK(num(seen, "writes") > 100);
+  CHECK(probe_num(seen, "writes") > 100);
   for (const char* key : {"fleet_topics", "truth", "events", "presence", "claims", "sonar", "wheels_matched",
                           "presence_matched", "claims_matched"}) {
     INFO(key);
-    CHECK(num(seen, key) == 0);
+    CHECK(probe_num(seen, key) == 0);
   }
   {  // meanwhile the fleet ran, and robot 1 never got the forged speeds
     const auto frames = truth_frames(run, truth_at);

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "process.hpp"
+#include "probe_lines.hpp"
 
 using namespace picket::testing;
 using namespace std::chrono_literals;
@@ -31,23 +32,6 @@ std::string prepare(const std::string& dir, const std::string& robots) {
   return dir + "/security/configs/";
 }
 
-// "key value" lines of a probe's output
-std::map<std::string, std::string> parse(const std::string& text) {
-  std::map<std::string, std::string> out;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto sp = line.find(' ');
-    if (sp != std::string::npos) out[line.substr(0, sp)] = line.substr(sp + 1);
-  }
-  return out;
-}
-
-long num(const std::map<std::string, std::string>& m, const std::string& key) {
-  const auto it = m.find(key);
-  if (it == m.end()) FAIL("probe printed no '" << key << "'");
-  return std::stol(it->second);
-}
 
 // a picket binary started with one config (CYCLONEDDS_URI), its output in `log`
 std::unique_ptr<ChildProcess> start(const std::string& config, const std::vector<std::string>& argv, const std::string& log) {
@@ -78,7 +62,7 @@ struct Probe {
     INFO(log << ":\n" << read_file(log));
     REQUIRE(st.has_value());
     CHECK(*st == 0);
-    return parse(read_file(log));
+    return parse_probe_lines(read_file(log));
   }
   std::string log;
   std::unique_ptr<ChildProcess> child;
@@ -93,7 +77,7 @@ std::map<std::string, std::string> try_create(const std::string& config, const s
   const auto st = p.wait(30s);
   INFO(log << ":\n" << read_file(log));
   REQUIRE(st.has_value());
-  return parse(read_file(log));
+  return parse_probe_lines(read_file(log));
 }
 
 // refused by DDS Security at the topic or at the endpoint
@@ -153,7 +137,7 @@ TEST_CASE("secure fleet: outsiders without a certificate or with a foreign autho
   for (Probe* p : {&plain, &foreign_ca}) REQUIRE(p->wait_ready(30s));
   // every endpoint of the outsiders exists: what follows is the fleet refusing them, not their own rules
   for (const std::string& log : {plain.log, foreign_ca.log}) {
-    const auto made = parse(read_file(log));
+    const auto made = parse_probe_lines(read_file(log));
     for (const char* e : {"truth_reader", "wheels_writer", "presence_writer", "claims_writer"}) {
       INFO(log << ": " << e);
       CHECK((made.count(e) ? made.at(e) : "missing") == "created");
@@ -183,33 +167,33 @@ TEST_CASE("secure fleet: outsiders without a certificate or with a foreign autho
 
   {  // the secure fleet itself works: every robot (robot 3 issued after the sim started) answered, claimed
      // and was driven by its own process
-    CHECK(num(seen, "truth") > 100);
-    CHECK(num(seen, "claim_robots") == 3);
-    CHECK(num(seen, "answered") > 100);
-    CHECK(num(seen, "driven_frames") > 50);
+    CHECK(probe_num(seen, "truth") > 100);
+    CHECK(probe_num(seen, "claim_robots") == 3);
+    CHECK(probe_num(seen, "answered") > 100);
+    CHECK(probe_num(seen, "driven_frames") > 50);
   }
   {  // the attackers wrote all along, yet no reader of the fleet ever matched their writers
     for (const auto* w : {&by_plain, &by_foreign}) {
-      CHECK(num(*w, "writes") > 1000);
-      CHECK(num(*w, "wheels_matched") == 0);
-      CHECK(num(*w, "presence_matched") == 0);
-      CHECK(num(*w, "claims_matched") == 0);
+      CHECK(probe_num(*w, "writes") > 1000);
+      CHECK(probe_num(*w, "wheels_matched") == 0);
+      CHECK(probe_num(*w, "presence_matched") == 0);
+      CHECK(probe_num(*w, "claims_matched") == 0);
     }
     // the sim never applied the forged wheel speeds, and never spawned the ghost robot
-    CHECK(num(seen, "forged_frames") == 0);
-    CHECK(num(seen, "ghost_frames") == 0);
+    CHECK(probe_num(seen, "forged_frames") == 0);
+    CHECK(probe_num(seen, "ghost_frames") == 0);
   }
   {  // the outsiders discovered no endpoint of the fleet and read nothing
     for (const auto* r : {&by_plain, &by_foreign}) {
-      CHECK(num(*r, "fleet_topics") == 0);
-      CHECK(num(*r, "truth") == 0);
-      CHECK(num(*r, "events") == 0);
-      CHECK(num(*r, "presence") == 0);
-      CHECK(num(*r, "claims") == 0);
-      CHECK(num(*r, "sonar") == 0);
+      CHECK(probe_num(*r, "fleet_topics") == 0);
+      CHECK(probe_num(*r, "truth") == 0);
+      CHECK(probe_num(*r, "events") == 0);
+      CHECK(probe_num(*r, "presence") == 0);
+      CHECK(probe_num(*r, "claims") == 0);
+      CHECK(probe_num(*r, "sonar") == 0);
     }
     // the fleet's own monitor identity did discover them (the check above is not blind)
-    CHECK(num(seen, "fleet_topics") >= 8);
+    CHECK(probe_num(seen, "fleet_topics") >= 8);
   }
 }
 
@@ -278,12 +262,12 @@ TEST_CASE("control: without security the same outsider discovers the fleet, read
   INFO("sim log:\n" << read_file(dir + "/sim.log"));
   REQUIRE(sim_status.has_value());
   const auto seen = outsider.finish();
-  CHECK(num(seen, "fleet_topics") >= 5);
-  CHECK(num(seen, "truth") > 10);
-  CHECK(num(seen, "events") > 0);
-  CHECK(num(seen, "presence") > 0);
-  CHECK(num(seen, "claims") > 10);
-  CHECK(num(seen, "sonar") > 0);  // best-effort keep-last-1 while the probe is busy writing: not every frame
-  CHECK(num(seen, "wheels_matched") >= 1);
-  CHECK(num(seen, "presence_matched") >= 1);
+  CHECK(probe_num(seen, "fleet_topics") >= 5);
+  CHECK(probe_num(seen, "truth") > 10);
+  CHECK(probe_num(seen, "events") > 0);
+  CHECK(probe_num(seen, "presence") > 0);
+  CHECK(probe_num(seen, "claims") > 10);
+  CHECK(probe_num(seen, "sonar") > 0);  // best-effort keep-last-1 while the probe is busy writing: not every frame
+  CHECK(probe_num(seen, "wheels_matched") >= 1);
+  CHECK(probe_num(seen, "presence_matched") >= 1);
 }

@@ -172,7 +172,7 @@ void FakeRobot::announce() {
   p.session = session_;
   p.pid = static_cast<std::uint32_t>(::getpid());
   const std::string policy = "test";
-  p.policy = wire::borrow(policy);
+  wire::assign(p.policy, policy);
   presence_.write(p);
 }
 

@@ -161,7 +161,16 @@ template <class T>
 class Reader : public Entity {
  public:
   Reader(const Participant& participant, const std::string& topic_name, Profile profile)
+      : Reader(participant, topic_name, profile, nullptr) {}
+  // With a filter on the reader's own topic entity, set before the reader exists: a sample it refuses
+  // never enters the reader's history (it cannot displace another writer's samples). `filter` must
+  // outlive the reader; it runs on Cyclone's receive threads.
+  Reader(const Participant& participant, const std::string& topic_name, Profile profile,
+         const dds_topic_filter* filter)
       : topic_(participant, topic_name, profile) {
+    if (filter != nullptr) {
+      check(dds_set_topic_filter_extended(topic_.handle(), filter), "dds_set_topic_filter_extended", topic_name);
+    }
     const Qos qos = make_qos(profile);
     handle_ = check(dds_create_reader(participant.handle(), topic_.handle(), qos.get(), nullptr),
                     "dds_create_reader", topic_name);

@@ -22,6 +22,20 @@ inline char* borrow(const std::string& s) {
   return const_cast<char*>(s.c_str());
 }
 
+// A bounded string member (IDL string<N>: a char[N+1] in the sample) set to `s`; throws
+// std::length_error when `s` is longer than the bound (a sample over its bound cannot be written, and a
+// reader would drop it: the loaders keep names within the bounds, so this is a programming error).
+template <std::size_t N>
+void assign(char (&dst)[N], std::string_view s) {
+  static_assert(N > 0);
+  if (s.size() > N - 1) {
+    throw std::length_error("string of " + std::to_string(s.size()) + " characters is over its IDL bound of " +
+                            std::to_string(N - 1) + ": '" + std::string(s.substr(0, 80)) + "'");
+  }
+  s.copy(dst, s.size());
+  dst[s.size()] = '\0';
+}
+
 // A borrowed run of elements; converts to any generated sequence type of T (dds_sequence_...) with
 // _release false, so Cyclone never frees it. The storage must outlive the write.
 template <class T>

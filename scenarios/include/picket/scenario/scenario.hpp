@@ -2,6 +2,7 @@
 // defaults of every field a file does not name
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -13,6 +14,10 @@
 #include "picket/thesis/constants.hpp"
 
 namespace picket::scenario {
+
+// the longest body name a scenario may give (an intruder's name travels in the wire's bounded strings:
+// IntruderOverride.name, and as a robot's colour class in claims, string<64> in idl/types)
+inline constexpr std::size_t kMaxBodyNameLength = 64;
 
 // a point on the floor, world frame: x east, y north, origin at the arena's south-west corner
 struct Vec2 {

@@ -13,7 +13,7 @@
 #include <random>
 #include <thread>
 
-#include "picket/common/claim_ownership.hpp"
+#include "picket/common/claim_gate.hpp"
 #include "picket/robot/frame_freshness.hpp"
 #include "picket/robot/frame_source.hpp"
 #include "picket/robot/robot_wire.hpp"
@@ -32,13 +32,14 @@ constexpr double kClaimLogPeriodS = 5.0;
 constexpr double kClockRestart_s = 2.0;
 
 // why a teammate's claim was not credited
-enum class ClaimRefusal : std::uint8_t { kNotOwner, kNoPresence, kUnknownWriter };
-constexpr std::size_t kClaimRefusalCount = 3;
+enum class ClaimRefusal : std::uint8_t { kNotOwner, kNoPresence, kUnknownWriter, kMalformed };
+constexpr std::size_t kClaimRefusalCount = 4;
 const char* claim_refusal_name(ClaimRefusal r) {
   switch (r) {
     case ClaimRefusal::kNotOwner: return "not_owner";
     case ClaimRefusal::kNoPresence: return "no_presence";
     case ClaimRefusal::kUnknownWriter: return "unknown_writer";
+    case ClaimRefusal::kMalformed: return "malformed";
   }
   return "?";
 }
@@ -66,7 +67,7 @@ struct RobotNode::Impl {
         rgbd(participant, wire::rgbd_topic(options.robot_id), wire::Profile::kSensor),
         wheels(participant, wire::wheels_topic(options.robot_id), wire::Profile::kCommand),
         claims(participant, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim),
-        fleet_claims(participant, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim),
+        fleet_claims(participant, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim, gate.filter()),
         freshness(FreshnessConfig{options.stale_limit_s, std::max(options.stale_stop_s, options.stale_limit_s), 2.0}) {
     sonar.attach_to(waitset.handle());
     events.attach_to(waitset.handle());
@@ -132,49 +133,49 @@ struct RobotNode::Impl {
     r.claims_not_owner = clamp32(claims_refused[static_cast<std::size_t>(ClaimRefusal::kNotOwner)]);
     r.claims_no_presence = clamp32(claims_refused[static_cast<std::size_t>(ClaimRefusal::kNoPresence)]);
     r.claims_unknown_writer = clamp32(claims_refused[static_cast<std::size_t>(ClaimRefusal::kUnknownWriter)]);
+    r.claims_malformed = clamp32(claims_refused[static_cast<std::size_t>(ClaimRefusal::kMalformed)]);
     return r;
   }
 
   // presence on fleet/robots: the first participant announcing an id owns it (the rule the monitor applies);
   // another takes it over only once the owner's presence writer is gone
   void take_presence() {
-    for (;;) {
-      auto samples = presence_reader.take(64);
-      if (samples.empty()) return;
-      std::vector<dds_instance_handle_t> alive;
-      bool have_alive = false;
-      for (std::size_t i = 0; i < samples.size(); ++i) {
-        if (!samples.info(i).valid_data) continue;
-        const std::uint32_t id = samples[i].robot_id;
-        const dds_instance_handle_t writer = samples.info(i).publication_handle;
-        const auto sender = sender_of(presence_reader, samples.info(i));
-        if (!sender) continue;  // gone already: it owns nothing
-        bool owner_alive = false;
-        if (const auto w = ownership.owner_writer(id)) {
-          if (!have_alive) {
-            alive = presence_reader.matched_publications();
-            have_alive = true;
-          }
-          owner_alive = std::find(alive.begin(), alive.end(), *w) != alive.end();
-        }
-        if (!ownership.add_presence(id, *sender, owner_alive, writer)) {
-          spdlog::debug("a second participant ({}) announced live robot {}; its claims will not be credited",
-                        wire::guid_text(*sender), id);
-        }
-      }
-    }
+    gate.take_presence(presence_reader, [](std::uint32_t id, const common::ParticipantKey& sender) {
+      spdlog::debug("a second participant ({}) announced live robot {}; its claims will not be credited",
+                    wire::guid_text(sender), id);
+    });
   }
 
   // counts a teammate's claim not credited; one log line per period, with how many since the last
-  void refused_claim(ClaimRefusal r, std::uint32_t robot_id, const std::optional<ParticipantGuid>& sender) {
+  void refused_claim(ClaimRefusal r, std::uint32_t robot_id, const std::optional<ParticipantGuid>& sender,
+                     const std::string& why = {}) {
     ++claims_refused[static_cast<std::size_t>(r)];
     ++claims_refused_pending;
     const double now = wall_s();
     if (now - claims_last_log < kClaimLogPeriodS) return;
     claims_last_log = now;
-    spdlog::warn("refused {} teammate claim(s) ({}; this one for robot {} from participant {}): a claim counts only "
-                 "from the participant that announced that robot on fleet/robots", claims_refused_pending,
-                 claim_refusal_name(r), robot_id, sender ? wire::guid_text(*sender) : std::string("unknown"));
+    if (r == ClaimRefusal::kMalformed) {
+      spdlog::warn("refused {} teammate claim(s) ({}; this one for robot {} from participant {}: {})",
+                   claims_refused_pending, claim_refusal_name(r), robot_id,
+                   sender ? wire::guid_text(*sender) : std::string("unknown"), why);
+    } else {
+      spdlog::warn("refused {} teammate claim(s) ({}; this one for robot {} from participant {}): a claim counts only "
+                   "from the participant that announced that robot on fleet/robots", claims_refused_pending,
+                   claim_refusal_name(r), robot_id, sender ? wire::guid_text(*sender) : std::string("unknown"));
+    }
+    claims_refused_pending = 0;
+  }
+
+  // `n` claims refused by the reader's filter on arrival: counted like one by one, one log line per period
+  void refused_claims(ClaimRefusal r, std::uint32_t robot_id, std::uint64_t n) {
+    claims_refused[static_cast<std::size_t>(r)] += n;
+    claims_refused_pending += n;
+    const double now = wall_s();
+    if (now - claims_last_log < kClaimLogPeriodS) return;
+    claims_last_log = now;
+    spdlog::warn("refused {} teammate claim(s) ({}; {} on arrival{}): a claim counts only from the participant that "
+                 "announced that robot on fleet/robots", claims_refused_pending, claim_refusal_name(r), n,
+                 r == ClaimRefusal::kNotOwner ? " for robot " + std::to_string(robot_id) : std::string());
     claims_refused_pending = 0;
   }
 
@@ -182,37 +183,68 @@ struct RobotNode::Impl {
   // owns that teammate's presence (identity by writer, not by the session in the payload)
   void take_claims() {
     take_presence();
-    auto samples = fleet_claims.take(256);
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      if (!samples.info(i).valid_data) continue;
-      const picket_msg_Claim& c = samples[i];
-      const auto sender = sender_of(fleet_claims, samples.info(i));
-      if (!sender) {
-        refused_claim(ClaimRefusal::kUnknownWriter, c.robot_id, sender);
-        continue;
-      }
-      switch (ownership.judge(c.robot_id, *sender)) {
-        case common::ClaimOwnership::Verdict::kCredit: break;
-        case common::ClaimOwnership::Verdict::kNotOwner:
-          refused_claim(ClaimRefusal::kNotOwner, c.robot_id, sender);
+    // refused on arrival by the reader's filter (known writers that do not own the id they claim):
+    // counted first, they never took a place in the reader's history
+    const auto filtered = gate.take_filtered();
+    for (const auto& [id, n] : filtered.not_owner) refused_claims(ClaimRefusal::kNotOwner, id, n);
+    if (filtered.no_presence > 0) refused_claims(ClaimRefusal::kNoPresence, 0, filtered.no_presence);
+    for (;;) {
+      auto samples = fleet_claims.take(256);
+      if (samples.empty()) break;
+      for (std::size_t i = 0; i < samples.size(); ++i) {
+        if (!samples.info(i).valid_data) continue;
+        const picket_msg_Claim& c = samples[i];
+        const auto sender = sender_of(fleet_claims, samples.info(i));
+        if (!sender) {
+          refused_claim(ClaimRefusal::kUnknownWriter, c.robot_id, sender);
           continue;
-        case common::ClaimOwnership::Verdict::kNoPresence:
-          refused_claim(ClaimRefusal::kNoPresence, c.robot_id, sender);
+        }
+        gate.learn_writer(samples.info(i).publication_handle, *sender);  // its next samples: judged on arrival
+        switch (gate.judge(c.robot_id, *sender)) {
+          case common::ClaimOwnership::Verdict::kCredit: break;
+          case common::ClaimOwnership::Verdict::kNotOwner:
+            refused_claim(ClaimRefusal::kNotOwner, c.robot_id, sender);
+            continue;
+          case common::ClaimOwnership::Verdict::kNoPresence:
+            refused_claim(ClaimRefusal::kNoPresence, c.robot_id, sender);
+            continue;
+        }
+        if (c.robot_id == options.robot_id) continue;  // our own, credited to ourselves
+        // from the teammate's own participant, but still looked at before it moves anything here
+        if (const auto why = claim_malformed(c, options.colour_classes)) {
+          refused_claim(ClaimRefusal::kMalformed, c.robot_id, sender, *why);
           continue;
-      }
-      if (c.robot_id == options.robot_id) continue;  // our own, credited to ourselves
-      PeerClaim p = peer_from_wire(c);
-      freshness.heard(p.sim_time_s);
-      auto it = peers.find(p.robot_id);
-      // newer replaces older; a claim far behind the kept one means the sim clock restarted (a new sim)
-      if (it == peers.end() || p.sim_time_s >= it->second.sim_time_s ||
-          p.sim_time_s < it->second.sim_time_s - kClockRestart_s || c.session != peer_sessions[p.robot_id]) {
-        peer_sessions[p.robot_id] = c.session;
-        peers[p.robot_id] = std::move(p);
+        }
+        note_credited(c);
+        PeerClaim p = peer_from_wire(c);
+        freshness.heard(p.sim_time_s);
+        auto it = peers.find(p.robot_id);
+        // newer replaces older; a claim far behind the kept one means the sim clock restarted (a new sim)
+        if (it == peers.end() || p.sim_time_s >= it->second.sim_time_s ||
+            p.sim_time_s < it->second.sim_time_s - kClockRestart_s || c.session != peer_sessions[p.robot_id]) {
+          peer_sessions[p.robot_id] = c.session;
+          peers[p.robot_id] = std::move(p);
+        }
       }
     }
     peer_list.clear();
     for (const auto& [id, p] : peers) peer_list.push_back(p);
+  }
+
+  // how many of a teammate's claims this robot credited, against the span of its sequence numbers
+  // (claims are numbered from 0 per session: the share says how many reached the assignment)
+  struct Credited {
+    std::uint64_t session{0};
+    std::uint64_t count{0};
+    std::uint64_t first_seq{0};
+    std::uint64_t last_seq{0};
+  };
+  void note_credited(const picket_msg_Claim& c) {
+    Credited& k = credited[c.robot_id];
+    if (k.count == 0 || k.session != c.session) k = {c.session, 0, c.seq, c.seq};
+    ++k.count;
+    k.first_seq = std::min(k.first_seq, c.seq);
+    k.last_seq = std::max(k.last_seq, c.seq);
   }
 
   // the participant that wrote a sample (nullopt: its writer is no longer matched)
@@ -460,10 +492,15 @@ struct RobotNode::Impl {
     command(last_answered, 0.0, 0.0);
     spdlog::info("stopping on signal {} after {} frames; sent a zero command", shutdown.signal_number(),
                  frames_answered);
-    const auto claims_refused_total = claims_refused[0] + claims_refused[1] + claims_refused[2];
+    const auto claims_refused_total = claims_refused[0] + claims_refused[1] + claims_refused[2] + claims_refused[3];
     if (claims_refused_total > 0) {
-      spdlog::info("teammate claims refused: not_owner {}, no_presence {}, unknown_writer {}",
-                   claims_refused[0], claims_refused[1], claims_refused[2]);
+      spdlog::info("teammate claims refused: not_owner {}, no_presence {}, unknown_writer {}, malformed {}",
+                   claims_refused[0], claims_refused[1], claims_refused[2], claims_refused[3]);
+    }
+    for (const auto& [id, k] : credited) {
+      const std::uint64_t span = k.last_seq - k.first_seq + 1;
+      spdlog::info("teammate claims credited: robot {} {} of seq {}..{} ({:.1f} %)", id, k.count, k.first_seq,
+                   k.last_seq, 100.0 * static_cast<double>(k.count) / static_cast<double>(span));
     }
     if (source.refused_total() > 0) {
       spdlog::info("samples refused by source: not_the_sim {}, before_sim {}, unknown_writer {}, foreign_event {}",
@@ -479,6 +516,9 @@ struct RobotNode::Impl {
   wire::ShutdownSignal& shutdown;
   std::uint64_t session;
   std::string policy_name;
+  // who owns each robot id's presence (whose claims are credited); its filter on fleet_claims runs on
+  // Cyclone's threads, so it is declared (and lives) before the reader
+  common::ClaimGate gate{true};
   wire::Participant participant;
   wire::WaitSet waitset;
   wire::Reader<picket_msg_RobotPresence> presence_reader;
@@ -492,7 +532,7 @@ struct RobotNode::Impl {
   FrameFreshness freshness;
   FrameSource source;
   RefusalLog refusal_log;
-  common::ClaimOwnership ownership;  // who owns each robot id's presence (whose claims are credited)
+  std::map<std::uint32_t, Credited> credited;  // per teammate, its current session
   std::array<std::uint64_t, kClaimRefusalCount> claims_refused{};
   std::uint64_t claims_refused_pending{0};
   double claims_last_log{-1e300};

@@ -1,8 +1,16 @@
 // conversions between picket's wire samples and the robot brain's types
 #include "picket/robot/robot_wire.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "picket/robot/policy_config.hpp"
+#include "picket/wire/sample.hpp"
+
+// the loaders keep names within the wire bounds (fleet.idl): a legal config never fails a write
+static_assert(picket::robot::kMaxColourNameLength == picket_msg_MAX_NAME_LENGTH);
+static_assert(sizeof(picket_msg_Claim::target) == picket_msg_MAX_NAME_LENGTH + 1);
 
 namespace picket::robot {
 namespace {
@@ -51,15 +59,39 @@ PeerClaim peer_from_wire(const picket_msg_Claim& c) {
   p.yaw_rad = c.yaw_rad;
   p.active = c.mode != picket_msg_MODE_FAILSAFE;
   p.following = c.mode == picket_msg_MODE_PURSUE || c.mode == picket_msg_MODE_STOP;
-  p.target = c.target != nullptr ? c.target : "";
+  p.target = std::string(wire::view(c.target));
   p.target_distance_m = c.target_distance_m;
   p.target_bearing_rad = c.target_bearing_rad;
   p.sightings.reserve(c.sightings._length);
   for (std::uint32_t i = 0; i < c.sightings._length; ++i) {
     const picket_msg_Sighting& s = c.sightings._buffer[i];
-    p.sightings.push_back({s.intruder != nullptr ? s.intruder : "", s.distance_m, s.bearing_rad});
+    p.sightings.push_back({std::string(wire::view(s.intruder)), s.distance_m, s.bearing_rad});
   }
   return p;
+}
+
+std::optional<std::string> claim_malformed(const picket_msg_Claim& c, std::span<const std::string> classes) {
+  if (c.frame > kMaxClaimFrame) return "frame " + std::to_string(c.frame) + " is absurd";
+  if (c.sim_time_ns < 0 || c.sim_time_ns > kMaxClaimSimTimeNs) {
+    return "sim time " + std::to_string(c.sim_time_ns) + " ns is absurd";
+  }
+  if (c.mode < picket_msg_MODE_NAVIGATE || c.mode > picket_msg_MODE_FAILSAFE) {
+    return "mode " + std::to_string(static_cast<long long>(c.mode)) + " is unknown";
+  }
+  if (c.sightings._length > picket_msg_MAX_SIGHTINGS || (c.sightings._length > 0 && c.sightings._buffer == nullptr)) {
+    return std::to_string(c.sightings._length) + " sightings (at most " + std::to_string(picket_msg_MAX_SIGHTINGS) + ")";
+  }
+  if (classes.empty()) return std::nullopt;
+  auto known = [&](std::string_view name) {
+    return std::find(classes.begin(), classes.end(), name) != classes.end();
+  };
+  const std::string_view target = wire::view(c.target);
+  if (!target.empty() && !known(target)) return "target '" + std::string(target) + "' is not a colour class here";
+  for (const picket_msg_Sighting& s : wire::view(c.sightings)) {
+    const std::string_view name = wire::view(s.intruder);
+    if (!known(name)) return "sighting '" + std::string(name) + "' is not a colour class here";
+  }
+  return std::nullopt;
 }
 
 picket_msg_ClaimMode wire_mode(Mode m) {
@@ -74,23 +106,27 @@ picket_msg_ClaimMode wire_mode(Mode m) {
   return picket_msg_MODE_NAVIGATE;
 }
 
-ClaimSample::ClaimSample(const Decision& d, const SonarScan& scan, const ImageView& view, const ClaimContext& ctx)
-    : target_(d.target.value_or("")) {
-  names_.reserve(d.sightings.size());
-  sightings_.reserve(d.sightings.size());
+ClaimSample::ClaimSample(const Decision& d, const SonarScan& scan, const ImageView& view, const ClaimContext& ctx) {
+  std::vector<const ColourSighting*> shown;
+  shown.reserve(d.sightings.size());
   for (const ColourSighting& s : d.sightings) {
-    if (!s.visible()) continue;
-    names_.push_back(s.name);
+    if (s.visible()) shown.push_back(&s);
   }
-  std::size_t k = 0;
-  for (const ColourSighting& s : d.sightings) {
-    if (!s.visible()) continue;
+  // the wire carries at most MAX_SIGHTINGS (fleet.idl): a noisy image with more blobs sends its largest
+  if (shown.size() > picket_msg_MAX_SIGHTINGS) {
+    std::stable_sort(shown.begin(), shown.end(), [](const ColourSighting* a, const ColourSighting* b) {
+      return a->pixels_left + a->pixels_right > b->pixels_left + b->pixels_right;
+    });
+    shown.resize(picket_msg_MAX_SIGHTINGS);
+  }
+  sightings_.reserve(shown.size());
+  for (const ColourSighting* s : shown) {
     picket_msg_Sighting m{};
-    m.intruder = names_[k++].data();
-    m.pixels_left = static_cast<std::uint32_t>(s.pixels_left);
-    m.pixels_right = static_cast<std::uint32_t>(s.pixels_right);
-    m.distance_m = s.distance_m ? static_cast<float>(*s.distance_m) : kNaNf;
-    m.bearing_rad = static_cast<float>(view.bearing_of_column(s.centroid_x_px));
+    wire::assign(m.intruder, s->name);
+    m.pixels_left = static_cast<std::uint32_t>(s->pixels_left);
+    m.pixels_right = static_cast<std::uint32_t>(s->pixels_right);
+    m.distance_m = s->distance_m ? static_cast<float>(*s->distance_m) : kNaNf;
+    m.bearing_rad = static_cast<float>(view.bearing_of_column(s->centroid_x_px));
     sightings_.push_back(m);
   }
   sample_.robot_id = ctx.robot_id;
@@ -99,7 +135,7 @@ ClaimSample::ClaimSample(const Decision& d, const SonarScan& scan, const ImageVi
   sample_.frame = d.frame;
   sample_.sim_time_ns = static_cast<std::int64_t>(std::llround(d.sim_time_s * kNsPerS));
   sample_.mode = wire_mode(ctx.mode);
-  sample_.target = target_.data();
+  wire::assign(sample_.target, d.target.value_or(""));
   sample_.target_distance_m = d.target_distance_m ? static_cast<float>(*d.target_distance_m) : kNaNf;
   sample_.target_bearing_rad = d.target_bearing_rad ? static_cast<float>(*d.target_bearing_rad) : kNaNf;
   sample_.has_pose = scan.has_odom;
@@ -116,12 +152,11 @@ ClaimSample::ClaimSample(const Decision& d, const SonarScan& scan, const ImageVi
 }
 
 PresenceSample::PresenceSample(std::uint32_t robot_id, std::uint64_t session, std::uint32_t pid, std::string policy,
-                               const std::optional<scenario::Pose2>& pose)
-    : policy_(std::move(policy)) {
+                               const std::optional<scenario::Pose2>& pose) {
   sample_.robot_id = robot_id;
   sample_.session = session;
   sample_.pid = pid;
-  sample_.policy = policy_.data();
+  wire::assign(sample_.policy, policy);
   if (pose) {
     sample_.has_pose = true;
     sample_.x_m = pose->x_m;

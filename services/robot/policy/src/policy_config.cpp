@@ -218,6 +218,11 @@ void validate_range(int lo, int hi, int max, bool may_wrap, const std::string& k
 
 void validate_class(const ColourClass& c, const std::string& key) {
   if (c.name.empty()) throw PolicyConfigError(key + ".name", "must not be empty");
+  if (c.name.size() > kMaxColourNameLength) {
+    throw PolicyConfigError(key + ".name", "has " + std::to_string(c.name.size()) + " characters: at most " +
+                                               std::to_string(kMaxColourNameLength) +
+                                               " (a class name travels in claims, a bounded wire string)");
+  }
   validate_channel(c.rgb.r, key + ".rgb.r");
   validate_channel(c.rgb.g, key + ".rgb.g");
   validate_channel(c.rgb.b, key + ".rgb.b");

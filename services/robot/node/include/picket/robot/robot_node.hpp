@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "picket/robot/policy.hpp"
 #include "picket/scenario/scenario.hpp"
@@ -22,6 +23,8 @@ struct NodeOptions {
   double stale_limit_s{0.25};                 // a frame this far behind the newest sim time heard is stale
   double stale_stop_s{0.5};                   // stale frames slow the robot down to zero at this age
   double startup_check_s{0.2};                // how long to look for a live owner of the same id
+  std::vector<std::string> colour_classes;    // this robot's intruder classes: teammates' claims naming
+                                              // another are refused (claims_malformed); empty: not checked
 };
 
 // exit statuses of the process

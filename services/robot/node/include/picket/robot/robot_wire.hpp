@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,13 @@ ImageView view_from_wire(const picket_msg_RgbdFrame& sample);
 double sim_seconds(std::int64_t sim_time_ns);
 // a teammate's claim as the brain sees it
 PeerClaim peer_from_wire(const picket_msg_Claim& sample);
+// Why a teammate's claim, though from that teammate's own participant, is not believed: an absurd
+// frame number (beyond 2^40: 35 years at 1 kHz) or sim time (negative, or beyond 10^7 s), a mode the
+// IDL does not have, more sightings than the wire allows, or a target / sighting name that is not
+// one of this robot's own colour classes (`classes`; empty: names are not checked). nullopt: fine.
+std::optional<std::string> claim_malformed(const picket_msg_Claim& sample, std::span<const std::string> classes);
+inline constexpr std::uint64_t kMaxClaimFrame = std::uint64_t{1} << 40;
+inline constexpr std::int64_t kMaxClaimSimTimeNs = std::int64_t{10'000'000} * 1'000'000'000;
 // the wire's claim mode of a policy mode
 picket_msg_ClaimMode wire_mode(Mode mode);
 
@@ -40,8 +48,9 @@ struct ClaimContext {
   picket_msg_RobotRefusals refused{};  // what the robot refused so far
 };
 
-// A claim sample whose strings and sighting sequence borrow from this object: keep it alive and
-// unchanged until the write returns.
+// A claim sample whose sighting sequence borrows from this object: keep it alive and unchanged until
+// the write returns. Names longer than their IDL bound throw std::length_error (the policy config
+// refuses them, so only a programming error gets there).
 class ClaimSample {
  public:
   ClaimSample(const Decision& decision, const SonarScan& scan, const ImageView& view, const ClaimContext& context);
@@ -50,13 +59,11 @@ class ClaimSample {
   const picket_msg_Claim& sample() const { return sample_; }
 
  private:
-  std::string target_;
-  std::vector<std::string> names_;
   std::vector<picket_msg_Sighting> sightings_;
   picket_msg_Claim sample_{};
 };
 
-// A presence sample borrowing the policy name from this object.
+// A presence sample (the policy name copied in; longer than its bound throws std::length_error).
 class PresenceSample {
  public:
   PresenceSample(std::uint32_t robot_id, std::uint64_t session, std::uint32_t pid, std::string policy,
@@ -66,7 +73,6 @@ class PresenceSample {
   const picket_msg_RobotPresence& sample() const { return sample_; }
 
  private:
-  std::string policy_;
   picket_msg_RobotPresence sample_{};
 };
 

@@ -2,6 +2,7 @@
 // optional YAML file overrides key by key
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -21,6 +22,10 @@ class Value;
 }
 
 namespace picket::robot {
+
+// the longest colour class name (a class name is a claim's target and sighting name: string<64> on the
+// wire, idl/types/fleet.idl MAX_NAME_LENGTH)
+inline constexpr std::size_t kMaxColourNameLength = 64;
 
 // everything a policy is built from; the defaults are the thesis's (and picket_params.hpp's)
 struct PolicyConfig {
