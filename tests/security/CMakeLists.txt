@@ -63,7 +63,7 @@ if(TARGET picket-sim AND TARGET picket-robot)
   picket_add_test(NAME test_claims_flood SOURCES test_claims_flood.cpp
     ${PROJECT_SOURCE_DIR}/tests/integration/sim/sim_harness.cpp
     ${PROJECT_SOURCE_DIR}/services/monitor/claim_intake.cpp ${PROJECT_SOURCE_DIR}/services/monitor/wire_convert.cpp
-    LIBS picket_wire picket_test_support picket_common_dds picket_metrics spdlog::spdlog LABELS security SERIAL)
+    LIBS picket_wire picket_test_support picket_common_dds picket_metrics picket_video spdlog::spdlog LABELS security SERIAL)
   target_include_directories(test_claims_flood PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration/sim
     ${PROJECT_SOURCE_DIR}/services/monitor)
   add_dependencies(test_claims_flood picket-sim picket-robot)

@@ -2,6 +2,9 @@
 // writes the fleet's topics with an unbounded twin of the types (unbounded_twin.idl) under the real
 // type names. Cyclone drops an over-bound sample when the reader deserialises it, so nothing of it
 // reaches the fleet's code; in-bound samples from the same writer still arrive (the twin matches).
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <string>
 #include <thread>
@@ -73,28 +76,21 @@ twin_msg_Claim twin_claim(std::uint32_t id, std::uint64_t seq, char* target) {
   return c;
 }
 
-}  // namespace
-
-TEST_CASE("over-bound claims, presence and overrides from an unbounded twin never reach a reader",
-          "[security][bounds]") {
-  picket::testing::isolate_dds();
+// the forger's side, in a child process: waits for the fleet's readers, writes every sample, waits for
+// the acknowledgements; exit status 0 when all of that worked (the child never touches Catch)
+int forge() {
   namespace wire = picket::wire;
-  wire::Participant fleet;  // the fleet's side: the readers every process uses
   wire::Participant forger;
-  wire::Reader<picket_msg_Claim> claims(fleet, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim);
-  wire::Reader<picket_msg_RobotPresence> presence(fleet, std::string(wire::kFleetRobotsTopic),
-                                                  wire::Profile::kPresence);
-  wire::Reader<picket_msg_IntruderOverride> override_reader(fleet, wire::intruder_wheels_topic("blue"),
-                                                            wire::Profile::kOverride);
   wire::Writer<twin_msg_Claim> claim_writer(forger, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim);
   wire::Writer<twin_msg_RobotPresence> presence_writer(forger, std::string(wire::kFleetRobotsTopic),
                                                        wire::Profile::kPresence);
   wire::Writer<twin_msg_IntruderOverride> override_writer(forger, wire::intruder_wheels_topic("blue"),
                                                           wire::Profile::kOverride);
-  REQUIRE(claim_writer.wait_for_readers(1, 5000ms));  // the twin matches the real type
-  REQUIRE(presence_writer.wait_for_readers(1, 5000ms));
-  REQUIRE(override_writer.wait_for_readers(1, 5000ms));
-
+  // the twin matches the real type: without a match nothing here would prove anything
+  if (!claim_writer.wait_for_readers(1, 20000ms) || !presence_writer.wait_for_readers(1, 20000ms) ||
+      !override_writer.wait_for_readers(1, 20000ms)) {
+    return 10;
+  }
   std::string blue = "blue";
   std::string at_bound(picket_msg_MAX_NAME_LENGTH, 'b');
   std::string over_bound(picket_msg_MAX_NAME_LENGTH + 1, 'b');
@@ -103,64 +99,90 @@ TEST_CASE("over-bound claims, presence and overrides from an unbounded twin neve
   for (auto& s : sightings) s.intruder = blue.data();
   std::vector<twin_msg_Sighting> long_named(1);
   long_named[0].intruder = over_bound.data();
-
+  bool ok = true;
   // the twin's writes all succeed: only the readers know the bounds
   std::uint64_t seq = 0;
-  REQUIRE(claim_writer.write(twin_claim(1, seq++, blue.data())));        // control: in bounds
-  REQUIRE(claim_writer.write(twin_claim(1, seq++, at_bound.data())));    // exactly at the bound: fine
-  REQUIRE(claim_writer.write(twin_claim(2, seq++, over_bound.data())));  // one character over
-  REQUIRE(claim_writer.write(twin_claim(2, seq++, huge.data())));        // 100 kB target
+  ok &= claim_writer.write(twin_claim(1, seq++, blue.data()));        // control: in bounds
+  ok &= claim_writer.write(twin_claim(1, seq++, at_bound.data()));    // exactly at the bound: fine
+  ok &= claim_writer.write(twin_claim(2, seq++, over_bound.data()));  // one character over
+  ok &= claim_writer.write(twin_claim(2, seq++, huge.data()));        // 100 kB target
   auto many = twin_claim(2, seq++, blue.data());
   many.sightings = {static_cast<std::uint32_t>(sightings.size()), static_cast<std::uint32_t>(sightings.size()),
                     sightings.data(), false};
-  REQUIRE(claim_writer.write(many));  // 65 sightings
+  ok &= claim_writer.write(many);  // 65 sightings
   auto at_max = twin_claim(3, seq++, blue.data());
   at_max.sightings = {picket_msg_MAX_SIGHTINGS, picket_msg_MAX_SIGHTINGS, sightings.data(), false};
-  REQUIRE(claim_writer.write(at_max));  // 64 sightings: fine
+  ok &= claim_writer.write(at_max);  // 64 sightings: fine
   auto bad_name = twin_claim(2, seq++, blue.data());
   bad_name.sightings = {1, 1, long_named.data(), false};
-  REQUIRE(claim_writer.write(bad_name));                               // a sighting name over the bound
-  REQUIRE(claim_writer.write(twin_claim(4, seq++, blue.data())));      // the reader still works after them
+  ok &= claim_writer.write(bad_name);                           // a sighting name over the bound
+  ok &= claim_writer.write(twin_claim(4, seq++, blue.data()));  // the reader still works after them
 
-  const auto got = collect(claims, 4, 3000ms);
-  std::vector<std::uint32_t> ids;
-  for (const auto& c : got) ids.push_back(c.robot_id);
-  CHECK(ids == std::vector<std::uint32_t>{1, 1, 3, 4});  // none for robot 2: every over-bound one dropped
-  CHECK(collect(claims, 1, 500ms).empty());
-  for (const auto& c : got) {
-    if (c.robot_id == 3) CHECK(c.sightings._length == picket_msg_MAX_SIGHTINGS);
-  }
-
-  // presence: a policy name over its bound (33 characters) is dropped, one at the bound arrives
+  // presence: a policy name over its bound (33 characters) or of 100 kB, then one at the bound
   std::string policy_ok(picket_msg_MAX_POLICY_LENGTH, 'p');
   std::string policy_long(picket_msg_MAX_POLICY_LENGTH + 1, 'p');
   twin_msg_RobotPresence p{};
-  p.robot_id = 5;
   p.session = 9;
+  p.robot_id = 5;
   p.policy = policy_long.data();
-  REQUIRE(presence_writer.write(p));
+  ok &= presence_writer.write(p);
   p.robot_id = 6;
   p.policy = huge.data();
-  REQUIRE(presence_writer.write(p));
+  ok &= presence_writer.write(p);
   p.robot_id = 8;
   p.policy = policy_ok.data();
-  REQUIRE(presence_writer.write(p));
-  const auto announced = collect(presence, 1, 3000ms);
-  REQUIRE(announced.size() == 1);
-  CHECK(announced[0].robot_id == 8);
-  CHECK(collect(presence, 1, 500ms).empty());
+  ok &= presence_writer.write(p);
 
-  // intruder overrides: a name over its bound is dropped
+  // intruder overrides: a name over its bound, then a fine one
   twin_msg_IntruderOverride o{};
   o.active = true;
   o.name = over_bound.data();
-  REQUIRE(override_writer.write(o));
+  ok &= override_writer.write(o);
   o.name = blue.data();
-  REQUIRE(override_writer.write(o));
-  const auto overrides = collect(override_reader, 1, 3000ms);
+  ok &= override_writer.write(o);
+  ok &= claim_writer.wait_for_acks(DDS_SECS(10)) && presence_writer.wait_for_acks(DDS_SECS(10)) &&
+        override_writer.wait_for_acks(DDS_SECS(10));
+  std::this_thread::sleep_for(1500ms);  // the readers look for a while after the last sample
+  return ok ? 0 : 11;
+}
+
+}  // namespace
+
+TEST_CASE("over-bound claims, presence and overrides from an unbounded twin in another process never reach a reader",
+          "[security][bounds]") {
+  picket::testing::isolate_dds();
+  // forked before this process creates any DDS entity: the child is a process of its own to DDS
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) ::_exit(forge());
+  namespace wire = picket::wire;
+  wire::Participant fleet;  // the fleet's side: the readers every process uses
+  wire::Reader<picket_msg_Claim> claims(fleet, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim);
+  wire::Reader<picket_msg_RobotPresence> presence(fleet, std::string(wire::kFleetRobotsTopic),
+                                                  wire::Profile::kPresence);
+  wire::Reader<picket_msg_IntruderOverride> override_reader(fleet, wire::intruder_wheels_topic("blue"),
+                                                            wire::Profile::kOverride);
+  const auto got = collect(claims, 4, 25000ms);
+  std::vector<std::uint32_t> ids;
+  for (const auto& c : got) ids.push_back(c.robot_id);
+  CHECK(ids == std::vector<std::uint32_t>{1, 1, 3, 4});  // none for robot 2: every over-bound one dropped
+  for (const auto& c : got) {
+    if (c.robot_id == 3) CHECK(c.sightings._length == picket_msg_MAX_SIGHTINGS);
+  }
+  const auto announced = collect(presence, 1, 5000ms);
+  REQUIRE(announced.size() == 1);
+  CHECK(announced[0].robot_id == 8);
+  const auto overrides = collect(override_reader, 1, 5000ms);
   REQUIRE(overrides.size() == 1);
   CHECK(std::string(overrides[0].name) == "blue");
-  CHECK(collect(override_reader, 1, 500ms).empty());
+  // nothing more comes while the forger lingers
+  CHECK(collect(claims, 1, 500ms).empty());
+  CHECK(collect(presence, 1, 100ms).empty());
+  CHECK(collect(override_reader, 1, 100ms).empty());
+  int status = 0;
+  REQUIRE(::waitpid(child, &status, 0) == child);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);  // the forger's readers matched, its writes and acks all succeeded
 }
 
 TEST_CASE("the fleet's own writers cannot send over their bounds", "[security][bounds]") {
