@@ -49,6 +49,10 @@ picket_add_test(NAME test_robot_refusals SOURCES test_robot_refusals.cpp LIBS pi
 # a robot's size check of teammates' claims (claims_malformed), pure
 picket_add_test(NAME test_claim_malformed SOURCES test_claim_malformed.cpp LIBS picket_robot_node LABELS security)
 
+# the loaders refuse names longer than the wire's bounds (scenario body names, colour class names), pure
+picket_add_test(NAME test_name_bounds SOURCES test_name_bounds.cpp LIBS picket_policy picket_scenario picket_idl_types
+  LABELS security)
+
 # ClaimGate (services/common): presence intake and the claims filter, over DDS in one process
 picket_add_test(NAME test_claim_gate SOURCES test_claim_gate.cpp LIBS picket_common_dds picket_test_support
   LABELS security)

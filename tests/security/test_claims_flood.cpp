@@ -1,7 +1,7 @@
 // a claims flood, without DDS Security: a real picket-sim and two real picket-robot processes, the
 // monitor's own claim intake (services/monitor/claim_intake.cpp) in this process. A second participant
 // writes fleet/claims as fast as it can (>= 1 kHz each) for live robot 2's id and for robot 99 that
-// nobody runs. The claims readers keep the last 64 per robot id, whoever wrote them: without the
+// nobody runs, and absurd claims for robot 5 it announced itself. The claims readers keep the last 64 per robot id, whoever wrote them: without the
 // claims filter (services/common ClaimGate) the flood for id 2 displaced robot 2's own claims before
 // robot 1 took them. Measured: the share of robot 2's claims (by its sequence numbers) that robot 1
 // and the monitor credit while the flood lasts.
@@ -90,6 +90,18 @@ TEST_CASE("robot and monitor: a claims flood for a live robot's id and a fake id
   c.y_m = 6.0;
   c.sightings = {1, 1, &blue, false};
 
+  // and, from the same participant, robot 5 announced (nobody else runs it: the forger owns that id) with
+  // absurd claims: frame 2^62, a colour the robots do not have; robots refuse them as malformed
+  FakeRobot fake5(forging.participant(), 5, 0x5a5a);
+  fake5.announce();
+  picket_msg_Claim absurd = c;
+  absurd.robot_id = 5;
+  absurd.session = 0x5a5a;
+  absurd.frame = std::uint64_t{1} << 62;
+  picket::wire::assign(absurd.target, "purple");
+  long written5 = 0;
+  auto last5 = std::chrono::steady_clock::now();
+
   // the flood: a paced burst loop, 2000 claims/s per id (what it reaches is measured and required)
   Share monitor_flood;
   constexpr double kRatePerId = 2000.0;
@@ -109,6 +121,11 @@ TEST_CASE("robot and monitor: a claims flood for a live robot's id and a fake id
       c.robot_id = 99;
       written99 += forger.write(c) ? 1 : 0;
       if (written2 % 64 == 0) break;  // yield to the poll below now and then
+    }
+    if (now - last5 > 50ms) {
+      last5 = now;
+      absurd.seq = static_cast<std::uint64_t>(written5);
+      written5 += forger.write(absurd) ? 1 : 0;
     }
     if (now - last_poll > 20ms) {
       last_poll = now;
@@ -159,5 +176,12 @@ TEST_CASE("robot and monitor: a claims flood for a live robot's id and a fake id
   for (std::size_t at = log1.find("teammate claim(s)"); at != std::string::npos; at = log1.find("teammate claim(s)", at + 1)) {
     ++lines;
   }
-  CHECK(lines <= 8);
+  CHECK(lines <= 16);  // a line per reason (not_owner, no_presence, malformed) per 5 s at most
+  // robot 5's absurd claims, from the participant that owns id 5: refused as malformed, not credited
+  REQUIRE(written5 > 100);
+  std::smatch mal;
+  REQUIRE(std::regex_search(log1, mal, std::regex(R"(teammate claims refused: .* malformed (\d+))")));
+  CHECK(std::stol(mal[1]) > written5 / 2);
+  CHECK_THAT(log1, Catch::Contains("frame 4611686018427387904 is absurd"));
+  CHECK_THAT(log1, !Catch::Contains("teammate claims credited: robot 5"));
 }

@@ -153,7 +153,7 @@ TEST_CASE("robot: forged teammate claims from a second participant change nothin
        at = log.find("teammate claim(s)", at + 1)) {
     ++lines;
   }
-  CHECK(lines <= 5);  // bounded: thousands refused, a line per 5 s
+  CHECK(lines <= 8);  // bounded: thousands refused, a line per reason (not_owner, no_presence) per 5 s
   // the genuine robot 2 never refused anything from robot 1's participant: its own counters stay at zero for
   // robot 1 (the forger wrote for 1, 2 and 7; robot 2 refused those, not robot 1's genuine claims)
   robot1.signal(SIGTERM);

@@ -26,7 +26,7 @@ using Clock = std::chrono::steady_clock;
 // how long a robot waits for a spawn announcement when frames come from a sim it does not follow yet
 // (none pinned, or the pinned one gone)
 constexpr auto kAwaitSimTimeout = std::chrono::milliseconds(250);
-// at most one line about refused teammate claims per this long (seconds of wall time)
+// at most one line per reason about refused teammate claims per this long (seconds of wall time)
 constexpr double kClaimLogPeriodS = 5.0;
 // a teammate claim this far behind the one kept for it comes from a restarted sim (its clock starts at 0)
 constexpr double kClockRestart_s = 2.0;
@@ -146,37 +146,39 @@ struct RobotNode::Impl {
     });
   }
 
-  // counts a teammate's claim not credited; one log line per period, with how many since the last
+  // counts a teammate's claim not credited; one log line per reason and period, with how many since the last
   void refused_claim(ClaimRefusal r, std::uint32_t robot_id, const std::optional<ParticipantGuid>& sender,
                      const std::string& why = {}) {
-    ++claims_refused[static_cast<std::size_t>(r)];
-    ++claims_refused_pending;
+    const auto k = static_cast<std::size_t>(r);
+    ++claims_refused[k];
+    ++claims_refused_pending[k];
     const double now = wall_s();
-    if (now - claims_last_log < kClaimLogPeriodS) return;
-    claims_last_log = now;
+    if (now - claims_last_log[k] < kClaimLogPeriodS) return;
+    claims_last_log[k] = now;
     if (r == ClaimRefusal::kMalformed) {
       spdlog::warn("refused {} teammate claim(s) ({}; this one for robot {} from participant {}: {})",
-                   claims_refused_pending, claim_refusal_name(r), robot_id,
+                   claims_refused_pending[k], claim_refusal_name(r), robot_id,
                    sender ? wire::guid_text(*sender) : std::string("unknown"), why);
     } else {
       spdlog::warn("refused {} teammate claim(s) ({}; this one for robot {} from participant {}): a claim counts only "
-                   "from the participant that announced that robot on fleet/robots", claims_refused_pending,
+                   "from the participant that announced that robot on fleet/robots", claims_refused_pending[k],
                    claim_refusal_name(r), robot_id, sender ? wire::guid_text(*sender) : std::string("unknown"));
     }
-    claims_refused_pending = 0;
+    claims_refused_pending[k] = 0;
   }
 
   // `n` claims refused by the reader's filter on arrival: counted like one by one, one log line per period
   void refused_claims(ClaimRefusal r, std::uint32_t robot_id, std::uint64_t n) {
-    claims_refused[static_cast<std::size_t>(r)] += n;
-    claims_refused_pending += n;
+    const auto k = static_cast<std::size_t>(r);
+    claims_refused[k] += n;
+    claims_refused_pending[k] += n;
     const double now = wall_s();
-    if (now - claims_last_log < kClaimLogPeriodS) return;
-    claims_last_log = now;
+    if (now - claims_last_log[k] < kClaimLogPeriodS) return;
+    claims_last_log[k] = now;
     spdlog::warn("refused {} teammate claim(s) ({}; {} on arrival{}): a claim counts only from the participant that "
-                 "announced that robot on fleet/robots", claims_refused_pending, claim_refusal_name(r), n,
+                 "announced that robot on fleet/robots", claims_refused_pending[k], claim_refusal_name(r), n,
                  r == ClaimRefusal::kNotOwner ? " for robot " + std::to_string(robot_id) : std::string());
-    claims_refused_pending = 0;
+    claims_refused_pending[k] = 0;
   }
 
   // every teammate's newest claim (and the sim time it carries), credited only from the participant that
@@ -534,8 +536,9 @@ struct RobotNode::Impl {
   RefusalLog refusal_log;
   std::map<std::uint32_t, Credited> credited;  // per teammate, its current session
   std::array<std::uint64_t, kClaimRefusalCount> claims_refused{};
-  std::uint64_t claims_refused_pending{0};
-  double claims_last_log{-1e300};
+  // per reason: refused since its last log line, and when that was
+  std::array<std::uint64_t, kClaimRefusalCount> claims_refused_pending{};
+  std::array<double, kClaimRefusalCount> claims_last_log{-1e300, -1e300, -1e300, -1e300};
   Clock::time_point started{Clock::now()};
   bool stale_spell{false};
   std::map<std::uint32_t, PeerClaim> peers;
