@@ -54,6 +54,11 @@ int main(int argc, char** argv) {
   app.add_option("--turn", turn_rad_s, "turning difference, rad/s")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   wire::init_logging("picket-teleop");
+  if (intruder.size() > picket_msg_MAX_INTRUDER_NAME_LENGTH) {  // no scenario has such a name (the loader refuses it)
+    spdlog::error("--intruder: a name of at most {} characters (it has {})", picket_msg_MAX_INTRUDER_NAME_LENGTH,
+                  intruder.size());
+    return 2;
+  }
   try {
     wire::Participant participant;
     wire::Writer<picket_msg_IntruderOverride> writer(participant, wire::intruder_wheels_topic(intruder),
