@@ -1,2 +1,2 @@
 # the services: one process per friendly robot, the monitor, the teleop
-picket_add_parts(common robot monitor teleop probe)
+picket_add_parts(common robot monitor teleop probe recorder)
