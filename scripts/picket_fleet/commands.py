@@ -19,9 +19,9 @@ from .fleet import secure_module
 USAGE = """picket: the fleet command line.
 
   picket up [--scenario S] [--robots N] [--clock realtime|lockstep] [--policy P] [--config F]
-            [--duration S] [--rtf R] [--netns] [--secure [--protection encrypt|sign|none]]
+            [--duration S] [--rtf R] [--netns] [--secure [--protection encrypt|sign|none]] [--record]
   picket status | add [--id N] [--pose x,y,yaw] | kill ID [--signal S] | pause ID | resume ID
-  picket logs ID | down [--force] | demo [--fast] | sim restart | fault ... | nemesis --seed S --minutes M
+  picket logs ID | down [--force] | demo [--fast] [--record] | record | sim restart | fault ... | nemesis ...
 
 Every process (sim, robots, monitor, the truth recorder) runs on its own, with its own log, in a run folder
 runs/<time>-<scenario>/; the folder's procs.json is how later commands find them. up, add and resume
@@ -69,7 +69,7 @@ def tags_in_use_locally(tag):
     return out
 
 
-FLEET_BINARIES = BINARIES + ("picket-bridge", "picket-teleop", "picket-secure-probe")
+FLEET_BINARIES = BINARIES + ("picket-record", "picket-bridge", "picket-teleop", "picket-secure-probe")
 
 
 def tag_users(tag):
@@ -168,7 +168,7 @@ def cmd_up(args, quiet=False):
     # the monitor's report and the truth record start at frame 0 (in lockstep, so do the robots); a
     # caller listening in too (a test checking the report) says so with PICKET_TRUTH_LISTENERS
     listeners = int(os.environ.get("PICKET_TRUTH_LISTENERS", "0") or 0)
-    sim_argv += ["--wait-truth-readers", str(2 + listeners)]
+    sim_argv += ["--wait-truth-readers", str(2 + listeners + (1 if getattr(args, "record", False) else 0))]
     if args.clock == "lockstep":
         sim_argv += ["--wait-robots", str(len(ids))]
     if rtf:
@@ -209,12 +209,13 @@ def cmd_up(args, quiet=False):
             save_procs(run, procs)
         sim = fleet.start_sim(run, procs)
         recorder = fleet.start_recorder(run, procs)
+        recording = [fleet.start_mcap_recorder(run, procs)] if getattr(args, "record", False) else []
         monitor = fleet.start_monitor(run, procs)
         robots = [fleet.start_robot(run, procs, i) for i in ids]
     except (UserError, OSError) as e:
         teardown(run, procs)
         raise UserError(f"could not start the fleet: {e}; stopped what had started", 1)
-    why = wait_healthy(run, sim, [sim, recorder, monitor] + robots, ids, fleet.HEALTH_TIMEOUT_S)
+    why = wait_healthy(run, sim, [sim, recorder, monitor] + recording + robots, ids, fleet.HEALTH_TIMEOUT_S)
     if why:
         teardown(run, procs)
         raise UserError(f"the fleet did not come up: {why}; stopped everything it started "
@@ -224,13 +225,16 @@ def cmd_up(args, quiet=False):
         where += f"; DDS Security on (topics {protection}, an identity per process in {run}/security)"
     if not quiet:
         print(f"picket: fleet up in {run}: sim, monitor and {len(ids)} robots {ids} ({args.clock} clock, "
-              f"policy {args.policy}{', config ' + config if config else ''}){where}; every robot answering")
+              f"policy {args.policy}{', config ' + config if config else ''}){where}; every robot answering"
+              + (f"; recording {recording[0]['argv'][2]}" if recording else ""))
     return 0
 
 
 def teardown(run, procs, force=True):
     """stops every process of the fleet (monitor too) and removes its namespaces"""
-    left = stop(live_records(procs), grace_s=3.0 if force else 10.0)
+    live = live_records(procs)
+    left = stop([p for p in live if p["kind"] != "mcap"], grace_s=3.0 if force else 10.0)
+    left += stop_recordings(run, [p for p in live if p["kind"] == "mcap"])
     net = procs["meta"].get("net")
     if net:
         left_ns = netns.destroy(net)
@@ -456,13 +460,14 @@ def cmd_down(args):
     robots = [p for p in live if p["kind"] == "robot"]
     sims = [p for p in live if p["kind"] == "sim"]
     mons = [p for p in live if p["kind"] == "monitor"]
-    others = [p for p in live if p["kind"] not in ("robot", "sim", "monitor")]
+    mcaps = [p for p in live if p["kind"] == "mcap"]
+    others = [p for p in live if p["kind"] not in ("robot", "sim", "monitor", "mcap")]
     # robots first (they command zero while the sim still runs), then the sim, whose stop the monitor sees
     left = stop(robots, 3.0) + stop(sims, 5.0)
     report_ok = True
     for mon in mons:
         report_ok = wait_for_monitor(run, mon, args.force) and report_ok
-    left += stop(others, 3.0) + [m for m in mons if state_of(m) in LIVE]
+    left += stop(others, 3.0) + stop_recordings(run, mcaps) + [m for m in mons if state_of(m) in LIVE]
     if net:
         left_ns = netns.destroy(net)
         if left_ns:
@@ -478,6 +483,56 @@ def cmd_down(args):
         return 1
     print(f"picket: fleet in {run} is down ({len(live)} processes stopped)"
           + (f"; report {os.path.join(run, 'report.md')}" if mons else ""))
+    return 0
+
+
+def recording_closed(path):
+    """True when an MCAP file ends with its footer and closing magic (its recorder closed it)"""
+    try:
+        with open(path, "rb") as f:
+            f.seek(-8, os.SEEK_END)
+            return f.read(8) == b"\x89MCAP0\r\n"
+    except OSError:
+        return False
+
+
+def stop_recordings(run, recs, out=sys.stdout):
+    """stops picket-record processes (TERM: they write the summary and footer and read the file back) and
+    says for each whether its file is closed; the processes still running afterwards"""
+    left = stop(recs, 20.0)
+    for r in recs:
+        path = r["argv"][2]
+        if recording_closed(path):
+            print(f"picket: recording {path} closed (footer written, metadata.yaml beside it)", file=out)
+        else:
+            print(f"picket: recording {path} was not closed cleanly: readable up to its last complete chunk "
+                  f"(see {r['log']})", file=sys.stderr)
+    return left
+
+
+def cmd_record(args):
+    run = current_run()
+    procs = load_procs(run)
+    if not fleet_is_live(run):
+        raise UserError(f"nothing is running: the fleet in {run} is down", 1)
+    live = [p for p in live_records(procs) if p["kind"] == "mcap"]
+    if live:
+        raise UserError(f"the fleet is already being recorded to {live[0]['argv'][2]}", 1)
+    rec = fleet.start_mcap_recorder(run, procs)
+    path = rec["argv"][2]
+    # done only once the recorder runs and its file has the MCAP header on disk
+    deadline = time.time() + 10.0
+    while time.time() < deadline and state_of(rec) in LIVE:
+        try:
+            with open(path, "rb") as f:
+                if f.read(8) == b"\x89MCAP0\r\n":
+                    break
+        except OSError:
+            pass
+        time.sleep(0.1)
+    else:
+        raise UserError(f"picket-record did not start: see {rec['log']}", 1)
+    print(f"picket: recording the fleet to {path} ('picket down' closes it)")
     return 0
 
 
@@ -566,6 +621,7 @@ def main(argv):
         p.add_argument("--config", help="robot config YAML passed to every robot")
         p.add_argument("--duration", type=float, default=90.0, help="sim seconds to run (0 = until stopped)")
         p.add_argument("--no-video", action="store_true", help="skip the top-down video")
+        p.add_argument("--record", action="store_true", help="record every topic to runs/<run>/run.mcap (picket-record)")
 
     add_up_args(sub.add_parser("up", help="start a fleet; returns once every process runs"))
     sub.add_parser("status", help="every process of the fleet")
@@ -582,6 +638,7 @@ def main(argv):
     p.add_argument("-n", "--lines", type=int, default=40)
     p = sub.add_parser("down", help="stop everything the fleet started (waits for the monitor's report)")
     p.add_argument("--force", action="store_true", help="kill the monitor if its report takes over 10 s")
+    sub.add_parser("record", help="record the running fleet to runs/<run>/run.mcap (picket-record)")
     p = sub.add_parser("sim", help="the fleet's simulator: 'picket sim restart'")
     p.add_argument("action", choices=["restart"])
     p = sub.add_parser("demo", help="the thesis scenario, 4 robots, 2 intruders, a report")
@@ -594,6 +651,7 @@ def main(argv):
     args = ap.parse_args(argv)
     handler = {"up": cmd_up, "status": cmd_status, "add": cmd_add, "kill": cmd_kill, "pause": cmd_pause,
                "resume": cmd_resume, "logs": cmd_logs, "down": cmd_down, "demo": cmd_demo, "sim": cmd_sim,
+               "record": cmd_record,
                "fault": faults.cmd_fault, "nemesis": nemesis.cmd_nemesis}[args.command]
     try:
         return handler(args)

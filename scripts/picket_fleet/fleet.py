@@ -84,6 +84,21 @@ def start_recorder(run, procs):
                                                    os.path.join(run, "truth.jsonl")], "recorder", None, ns, cfg)
 
 
+def start_mcap_recorder(run, procs):
+    """picket-record: every picket topic into runs/<run>/run.mcap (docs/RECORDING.md); the next free name
+    (run-2.mcap, ...) when a recording is there already. Runs with the truth recorder's DDS identity."""
+    meta = procs["meta"]
+    n = 1
+    name = "run.mcap"
+    while os.path.exists(os.path.join(run, name)):
+        n += 1
+        name = f"run-{n}.mcap"
+    ns, cfg = dds_config(run, procs, "recorder", "sim")
+    argv = [binary("picket-record"), "--out", os.path.join(run, name), "--robots", ",".join(map(str, meta["robots"])),
+            "--meta", f"scenario={meta['scenario_name']},clock={meta['clock']},policy={meta['policy']}"]
+    return start_process(run, procs, "mcap" if n == 1 else f"mcap-{n}", argv, "mcap", None, ns, cfg)
+
+
 def start_monitor(run, procs):
     meta = procs["meta"]
     ns, cfg = dds_config(run, procs, "monitor", "monitor")
@@ -115,7 +130,7 @@ def restart_sim(run, procs, reason):
     log_event(run, {"t": sim_time_now(run), "fault": "sim_restart", "action": "inject", "segment": segment,
                     "reason": reason})
     # the new sim waits for the truth readers still there (a monitor that already gave up is not)
-    readers = sum(1 for r in live_records(procs) if r["kind"] in ("monitor", "recorder"))
+    readers = sum(1 for r in live_records(procs) if r["kind"] in ("monitor", "recorder", "mcap"))
     readers += int(os.environ.get("PICKET_TRUTH_LISTENERS", "0") or 0)
     argv = list(procs["meta"]["sim_argv"])
     i = argv.index("--wait-truth-readers")
@@ -146,4 +161,5 @@ def restart_robot(run, procs, robot_id):
     return new, why
 
 
-__all__ = ["BIN", "restart_sim", "restart_robot", "start_robot", "start_sim", "start_monitor", "start_recorder"]
+__all__ = ["BIN", "restart_sim", "restart_robot", "start_robot", "start_sim", "start_monitor", "start_recorder",
+           "start_mcap_recorder"]

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "monitor_node.hpp"
+#include "replay.hpp"
 #include "picket/wire/log.hpp"
 #include "picket/wire/waitset.hpp"
 
@@ -34,6 +35,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_flag("--no-plots", no_plots, "do not run the plot script");
+  std::string replay;
+  app.add_option("--replay", replay, "regenerate the report from a recording (picket-record's run.mcap) instead of DDS")
+      ->check(CLI::ExistingFile);
   app.add_option("--policy", options.policy, "the fleet's policy: the video's mask tiles are its perception")
       ->capture_default_str();
   app.add_option("--robot-config", options.robot_config, "the fleet's robot config file (default: none)")
@@ -45,6 +49,15 @@ int main(int argc, char** argv) {
   }
   options.plots = !no_plots;
 
+  if (!replay.empty()) {
+    if (options.video) spdlog::warn("--video: a replay draws no video (the recording has no renderer state)");
+    try {
+      return picket::monitor::replay_recording(options, replay) ? 0 : 1;
+    } catch (const std::exception& e) {
+      spdlog::error("replay: {}", e.what());
+      return 1;
+    }
+  }
   try {
     picket::monitor::MonitorNode node(options, shutdown);
     const std::string reason = node.run();

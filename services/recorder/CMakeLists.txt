@@ -6,3 +6,23 @@ add_library(picket_mcap STATIC mcap/src/crc32.cpp mcap/src/mcap_writer.cpp mcap/
 target_include_directories(picket_mcap PUBLIC mcap/include)
 target_link_libraries(picket_mcap PUBLIC PkgConfig::ZSTD)
 picket_add_flags(picket_mcap)
+
+# the IDL text of every picket type, embedded at build time as the MCAP schemas (omgidl)
+set(_idl ${PROJECT_SOURCE_DIR}/idl/types)
+file(READ ${_idl}/control.idl CONTROL_IDL)
+file(READ ${_idl}/fleet.idl FLEET_IDL)
+file(READ ${_idl}/sensors.idl SENSORS_IDL)
+file(READ ${_idl}/sim.idl SIM_IDL)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${_idl}/control.idl ${_idl}/fleet.idl ${_idl}/sensors.idl ${_idl}/sim.idl)
+configure_file(src/picket_idl_schemas.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/picket_idl_schemas.hpp @ONLY)
+
+# the recorded topics and their types (DDS descriptors, embedded IDL): shared by picket-record and replay
+add_library(picket_record_catalog STATIC src/topic_catalog.cpp src/cdr_decode.cpp)
+target_include_directories(picket_record_catalog PUBLIC src ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(picket_record_catalog PUBLIC picket_wire)
+picket_add_flags(picket_record_catalog)
+
+add_executable(picket-record src/main.cpp src/recorder.cpp)
+target_link_libraries(picket-record PRIVATE picket_record_catalog picket_mcap picket_wire CLI11::CLI11 spdlog::spdlog)
+picket_add_flags(picket-record)

@@ -1,0 +1,258 @@
+#include "recorder.hpp"
+
+#include <dds/ddsi/ddsi_serdata.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <fstream>
+
+#include "picket/recorder/mcap_reader.hpp"
+#include "picket/wire/error.hpp"
+
+namespace picket::recorder {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// samples taken per call and stream
+constexpr std::uint32_t kTake = 64;
+constexpr dds_duration_t kWait = DDS_MSECS(50);
+
+std::uint64_t unix_ns() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+}
+
+std::string hex(const std::uint8_t* b, std::size_t n) {
+  static const char* d = "0123456789abcdef";
+  std::string s;
+  for (std::size_t i = 0; i < n; ++i) {
+    s += d[b[i] >> 4];
+    s += d[b[i] & 15];
+  }
+  return s;
+}
+
+double mb(std::uint64_t b) { return static_cast<double>(b) / 1e6; }
+
+}  // namespace
+
+struct Recorder::Stream {
+  TopicSpec spec;
+  std::uint16_t schema_id{0};
+  wire::Entity topic;
+  wire::Entity reader;
+  wire::Entity condition;
+  std::map<dds_instance_handle_t, std::uint16_t> channels;  // writer -> MCAP channel
+  std::uint32_t sequence{0};
+  std::uint64_t taken{0};
+  bool is_rgbd{false};
+};
+
+Recorder::Recorder(RecorderOptions options, wire::ShutdownSignal& shutdown)
+    : options_(std::move(options)),
+      shutdown_(shutdown),
+      writer_(options_.out, McapWriterOptions{options_.chunk_size, true, 3, "", "picket-record (picket mcap writer)"}),
+      participant_(),
+      waitset_(participant_),
+      started_(Clock::now()),
+      last_flush_(Clock::now()),
+      last_progress_(Clock::now()) {
+  shutdown_.attach(participant_.handle(), waitset_.handle());
+  if (!options_.run_metadata.empty()) writer_.add_metadata("picket_run", options_.run_metadata);
+  for (const TopicSpec& t : fleet_topics()) add_stream(t);
+  presence_ = std::make_unique<wire::Reader<picket_msg_RobotPresence>>(
+      participant_, std::string(wire::kFleetRobotsTopic), wire::Profile::kPresence);
+  for (std::uint32_t id : options_.robot_ids) add_robot(id);
+}
+
+Recorder::~Recorder() = default;
+
+void Recorder::add_stream(const TopicSpec& spec) {
+  auto s = std::make_unique<Stream>();
+  s->spec = spec;
+  s->is_rgbd = spec.type->name == "picket::msg::RgbdFrame";
+  const std::string type_name(spec.type->name);
+  if (auto it = schema_ids_.find(type_name); it != schema_ids_.end()) {
+    s->schema_id = it->second;
+  } else {
+    s->schema_id = writer_.add_schema(type_name, std::string(spec.type->schema_encoding), std::string(spec.type->schema));
+    schema_ids_[type_name] = s->schema_id;
+  }
+  const wire::Qos qos = wire::make_qos(spec.profile);
+  s->topic = wire::Entity(wire::check(dds_create_topic(participant_.handle(), spec.type->descriptor, spec.topic.c_str(),
+                                                       qos.get(), nullptr),
+                                      "dds_create_topic", spec.topic));
+  s->reader = wire::Entity(wire::check(dds_create_reader(participant_.handle(), s->topic.handle(), qos.get(), nullptr),
+                                       "dds_create_reader", spec.topic));
+  s->condition = wire::Entity(
+      wire::check(dds_create_readcondition(s->reader.handle(), DDS_ANY_STATE), "dds_create_readcondition", spec.topic));
+  wire::check(dds_waitset_attach(waitset_.handle(), s->condition.handle(), 0), "dds_waitset_attach", spec.topic);
+  counts_[spec.topic].type = type_name;
+  streams_.push_back(std::move(s));
+}
+
+void Recorder::add_robot(std::uint32_t id) {
+  if (!robots_.insert(id).second) return;
+  for (const TopicSpec& t : robot_topics(id)) add_stream(t);
+  spdlog::info("recording robot {}'s topics", id);
+}
+
+void Recorder::learn_robots() {
+  auto samples = presence_->take(kTake);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (samples.info(i).valid_data) add_robot(samples[i].robot_id);
+  }
+}
+
+std::size_t Recorder::drain(Stream& s) {
+  std::array<ddsi_serdata*, kTake> sd{};
+  std::array<dds_sample_info_t, kTake> info{};
+  const dds_return_t n = dds_takecdr(s.reader.handle(), sd.data(), kTake, info.data(), DDS_ANY_STATE);
+  if (n <= 0) return 0;
+  const std::uint64_t now = unix_ns();
+  TopicCount& count = counts_[s.spec.topic];
+  for (dds_return_t i = 0; i < n; ++i) {
+    ddsi_serdata* d = sd[static_cast<std::size_t>(i)];
+    const dds_sample_info_t& si = info[static_cast<std::size_t>(i)];
+    if (!si.valid_data) {
+      ++invalid_;
+      ddsi_serdata_unref(d);
+      continue;
+    }
+    ++s.taken;
+    if (s.is_rgbd && options_.rgbd_every > 1 && (s.taken - 1) % static_cast<std::uint64_t>(options_.rgbd_every) != 0) {
+      ++count.skipped;
+      ddsi_serdata_unref(d);
+      continue;
+    }
+    auto ch = s.channels.find(si.publication_handle);
+    if (ch == s.channels.end()) {
+      std::map<std::string, std::string> meta{{"dds_type", std::string(s.spec.type->name)},
+                                              {"qos_profile", std::string(wire::profile_name(s.spec.profile))}};
+      if (dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(s.reader.handle(), si.publication_handle)) {
+        meta["dds_writer_guid"] = hex(ep->key.v, sizeof ep->key.v);
+        meta["dds_participant_guid"] = hex(ep->participant_key.v, sizeof ep->participant_key.v);
+        dds_builtintopic_free_endpoint(ep);
+      } else {
+        meta["dds_writer_guid"] = "unknown";  // gone before it could be asked: a replay believes it as the monitor would
+      }
+      const std::uint16_t id = writer_.add_channel(s.schema_id, s.spec.topic, "cdr", meta);
+      ch = s.channels.emplace(si.publication_handle, id).first;
+    }
+    // the received bytes themselves, by reference (no copy until the chunk)
+    const std::uint32_t size = ddsi_serdata_size(d);
+    ddsrt_iovec_t ref{};
+    ddsi_serdata* held = ddsi_serdata_to_ser_ref(d, 0, size, &ref);
+    const std::span<const std::uint8_t> bytes(static_cast<const std::uint8_t*>(ref.iov_base), ref.iov_len);
+    const std::uint64_t publish = si.source_timestamp > 0 ? static_cast<std::uint64_t>(si.source_timestamp) : now;
+    try {
+      writer_.write(ch->second, s.sequence++, now, publish, bytes);
+    } catch (...) {
+      ddsi_serdata_to_ser_unref(held, &ref);
+      for (dds_return_t k = i; k < n; ++k) ddsi_serdata_unref(sd[static_cast<std::size_t>(k)]);
+      throw;
+    }
+    ++count.messages;
+    count.bytes += bytes.size();
+    ddsi_serdata_to_ser_unref(held, &ref);
+    ddsi_serdata_unref(d);
+  }
+  return static_cast<std::size_t>(n);
+}
+
+void Recorder::progress() {
+  const auto now = Clock::now();
+  const double dt = std::chrono::duration<double>(now - last_progress_).count();
+  const McapWriterStats& st = writer_.stats();
+  const double in_rate = dt > 0 ? mb(st.bytes_in - last_progress_bytes_) / dt : 0.0;
+  const double file_rate = dt > 0 ? mb(st.file_bytes - last_progress_file_) / dt : 0.0;
+  spdlog::info("recorded {} messages on {} topics from {} robots: {:.1f} MB of CDR -> {:.1f} MB in {} chunks "
+               "({:.2f} MB/s in, {:.2f} MB/s to disk); {}",
+               st.messages, streams_.size(), robots_.size(), mb(st.bytes_in), mb(st.file_bytes), st.chunks, in_rate,
+               file_rate, options_.out.string());
+  last_progress_ = now;
+  last_progress_bytes_ = st.bytes_in;
+  last_progress_file_ = st.file_bytes;
+}
+
+std::string Recorder::run() {
+  spdlog::info("recording every picket topic to {} (chunks of {} MiB, zstd, flushed every {:g} s)",
+               options_.out.string(), options_.chunk_size >> 20, options_.flush_s);
+  while (!shutdown_.requested()) {
+    (void)waitset_.wait(kWait);
+    learn_robots();
+    for (bool more = true; more && !shutdown_.requested();) {
+      more = false;
+      for (auto& s : streams_) more = drain(*s) == kTake || more;
+    }
+    const auto now = Clock::now();
+    if (now - last_flush_ >= std::chrono::duration<double>(options_.flush_s)) {
+      writer_.flush();
+      last_flush_ = now;
+    }
+    if (options_.progress_s > 0 && now - last_progress_ >= std::chrono::duration<double>(options_.progress_s)) progress();
+  }
+  const int sig = shutdown_.signal_number();
+  return sig > 0 ? std::string("signal ") + sigabbrev_np(sig) : std::string("shutdown requested");
+}
+
+void Recorder::finish() {
+  for (auto& s : streams_) {
+    while (drain(*s) == kTake) {
+    }
+  }
+  writer_.close();
+  progress();
+  if (invalid_ > 0) spdlog::info("{} dispose/unregister notices carried no data and were not recorded", invalid_);
+  for (const auto& [topic, c] : counts_) {
+    if (c.skipped > 0) spdlog::info("{}: {} camera frames left out (--rgbd-every {})", topic, c.skipped, options_.rgbd_every);
+  }
+  // rosbag2's metadata.yaml beside the file (read back from the file's own statistics)
+  const McapReadResult r = read_mcap(options_.out, nullptr);
+  if (!r.complete) throw McapError("mcap: " + options_.out.string() + " does not read back complete: " + r.truncation);
+  const auto yaml = options_.out.parent_path() / "metadata.yaml";
+  std::ofstream out(yaml, std::ios::trunc);
+  out << rosbag2_metadata(options_.out.filename().string(), r.statistics.message_start_time,
+                          r.statistics.message_end_time, counts_);
+  if (!out) throw McapError("cannot write " + yaml.string());
+  spdlog::info("closed {} ({} messages, {} chunks, footer written, every CRC read back); {}", options_.out.string(),
+               r.messages, r.chunks, yaml.string());
+}
+
+std::string rosbag2_metadata(const std::string& file_name, std::uint64_t start_ns, std::uint64_t end_ns,
+                             const std::map<std::string, TopicCount>& counts) {
+  std::uint64_t total = 0;
+  for (const auto& [t, c] : counts) total += c.messages;
+  const std::uint64_t duration = end_ns >= start_ns ? end_ns - start_ns : 0;
+  std::string y;
+  y += "rosbag2_bagfile_information:\n";
+  y += "  version: 5\n";
+  y += "  storage_identifier: mcap\n";
+  y += "  duration:\n    nanoseconds: " + std::to_string(duration) + "\n";
+  y += "  starting_time:\n    nanoseconds_since_epoch: " + std::to_string(start_ns) + "\n";
+  y += "  message_count: " + std::to_string(total) + "\n";
+  y += "  topics_with_message_count:\n";
+  for (const auto& [topic, c] : counts) {
+    if (c.messages == 0) continue;
+    // ROS names: a leading slash; the type in ROS's package/msg/Name spelling
+    std::string type = c.type;
+    for (std::size_t p; (p = type.find("::")) != std::string::npos;) type.replace(p, 2, "/");
+    y += "    - topic_metadata:\n";
+    y += "        name: /" + topic + "\n";
+    y += "        type: " + type + "\n";
+    y += "        serialization_format: cdr\n";
+    y += "        offered_qos_profiles: \"\"\n";
+    y += "      message_count: " + std::to_string(c.messages) + "\n";
+  }
+  y += "  compression_format: \"\"\n";
+  y += "  compression_mode: \"\"\n";
+  y += "  relative_file_paths:\n    - " + file_name + "\n";
+  y += "  files:\n    - path: " + file_name + "\n";
+  y += "      starting_time:\n        nanoseconds_since_epoch: " + std::to_string(start_ns) + "\n";
+  y += "      duration:\n        nanoseconds: " + std::to_string(duration) + "\n";
+  y += "      message_count: " + std::to_string(total) + "\n";
+  return y;
+}
+
+}  // namespace picket::recorder
