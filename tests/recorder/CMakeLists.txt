@@ -1,3 +1,12 @@
 # the recorder: the MCAP writer read back by our reader (unit), and recordings of real runs read by the
 # monitor's replay and by an MCAP reader we did not write (integration)
 picket_add_test(NAME test_mcap SOURCES test_mcap.cpp LIBS picket_mcap picket_test_support)
+
+if(NOT TARGET picket-sim OR NOT TARGET picket-robot OR NOT TARGET picket-monitor OR NOT TARGET picket-record)
+  return()
+endif()
+# needs Debian's nodejs for the upstream reader (scripts/setup installs it): without it the test fails
+picket_add_test(NAME test_record_runs SOURCES test_record_runs.cpp ../integration/sim/sim_harness.cpp
+  LIBS picket_mcap picket_wire picket_test_support nlohmann_json::nlohmann_json LABELS integration SERIAL)
+target_include_directories(test_record_runs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../integration/sim)
+add_dependencies(test_record_runs picket-sim picket-robot picket-monitor picket-record)

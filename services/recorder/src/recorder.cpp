@@ -17,6 +17,8 @@ using Clock = std::chrono::steady_clock;
 // samples taken per call and stream
 constexpr std::uint32_t kTake = 64;
 constexpr dds_duration_t kWait = DDS_MSECS(50);
+// the least history a recorder's reader keeps per instance (a camera frame is ~100 kB: 64 of them per robot)
+constexpr int32_t kReaderDepth = 64;
 
 std::uint64_t unix_ns() {
   return static_cast<std::uint64_t>(
@@ -83,7 +85,16 @@ void Recorder::add_stream(const TopicSpec& spec) {
   s->topic = wire::Entity(wire::check(dds_create_topic(participant_.handle(), spec.type->descriptor, spec.topic.c_str(),
                                                        qos.get(), nullptr),
                                       "dds_create_topic", spec.topic));
-  s->reader = wire::Entity(wire::check(dds_create_reader(participant_.handle(), s->topic.handle(), qos.get(), nullptr),
+  // the reader keeps more than the profile's newest sample (keep-last-1 for sensors): a recorder busy
+  // compressing a chunk must not lose the frames that arrived meanwhile. History is the reader's own
+  // (it does not take part in matching), so every writer still matches; memory stays bounded.
+  const wire::Qos reader_qos = wire::make_qos(spec.profile);
+  dds_history_kind_t kind = DDS_HISTORY_KEEP_LAST;
+  int32_t depth = 1;
+  if (dds_qget_history(reader_qos.get(), &kind, &depth) && kind == DDS_HISTORY_KEEP_LAST && depth < kReaderDepth) {
+    dds_qset_history(reader_qos.get(), DDS_HISTORY_KEEP_LAST, kReaderDepth);
+  }
+  s->reader = wire::Entity(wire::check(dds_create_reader(participant_.handle(), s->topic.handle(), reader_qos.get(), nullptr),
                                        "dds_create_reader", spec.topic));
   s->condition = wire::Entity(
       wire::check(dds_create_readcondition(s->reader.handle(), DDS_ANY_STATE), "dds_create_readcondition", spec.topic));

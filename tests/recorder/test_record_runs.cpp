@@ -1,0 +1,185 @@
+// picket-record on real runs (real sim, real robots, real DDS on loopback): a recorded lockstep run and
+// its replay (picket-monitor --replay) give the same metrics; the file is read, every message decoded, by
+// an MCAP reader we did not write (@mcap/core, vendored, run by node); a recorder killed with SIGKILL
+// leaves a file readable up to its last complete chunk
+#include <signal.h>
+
+#include <nlohmann/json.hpp>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "picket/recorder/mcap_reader.hpp"
+#include "sim_harness.hpp"
+
+using namespace picket::testing;
+using namespace std::chrono_literals;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string two_robots() {
+  return "name: record_test\nduration_s: 60\narena:\n  size: [16, 12]\nrobots:\n"
+         "  - {id: 1, start: {x: 3.0, y: 6.0, yaw_deg: 0}}\n  - {id: 2, start: {x: 3.0, y: 3.0, yaw_deg: 20}}\n"
+         "intruders:\n  - name: blue\n    color: [20, 40, 230]\n    start: {x: 9.0, y: 6.0, yaw_deg: 180}\n"
+         "    motion: {kind: waypoints, speed_m_s: 0.3, loop: true, waypoints: [[9, 6], [12, 9], [9, 9]]}\n";
+}
+
+json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return json();
+  try {
+    return json::parse(in);
+  } catch (const json::exception&) {
+    return json();
+  }
+}
+
+// Runs `cmd` through /bin/sh with its output in `log`; the exit status.
+int shell(const std::string& cmd, const std::string& log) {
+  ChildProcess p({"/bin/sh", "-c", cmd}, log);
+  const auto st = p.wait(120s);
+  return st ? *st : -1;
+}
+
+// what the upstream reader said about `file` (mcap_check.cjs's JSON); fails the test when the reader
+// cannot be installed or loaded: never a skip
+json upstream_check(const std::string& dir, const std::string& file) {
+  const std::string src = PICKET_SOURCE_DIR;
+  const std::string mods = dir + "/npm";
+  INFO(read_file(dir + "/npm-install.log"));
+  REQUIRE(shell("'" + src + "/tests/third_party/npm/install_offline.sh' '" + mods + "'", dir + "/npm-install.log") == 0);
+  const std::string out = dir + "/upstream.json";
+  const int st = shell("node '" + src + "/tests/recorder/mcap_check.cjs' '" + mods + "/node_modules' '" + file + "' > '" +
+                           out + "'",
+                       dir + "/upstream.log");
+  INFO("node: " << read_file(dir + "/upstream.log") << read_file(out));
+  CHECK(st == 0);
+  const json j = read_json(out);
+  REQUIRE(j.is_object());
+  return j;
+}
+
+}  // namespace
+
+TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream MCAP reader decodes all of it",
+          "[record][integration]") {
+  isolate_dds();
+  SimProcess sim(two_robots(), {"--clock", "lockstep", "--duration", "12", "--wait-robots", "2",
+                                "--wait-truth-readers", "2", "--lockstep-timeout", "30"});
+  const std::string dir = sim.dir();
+  const std::string mcap = dir + "/run.mcap";
+  ChildProcess recorder({bin_path("picket-record"), "--out", mcap, "--robots", "1,2", "--meta", "scenario=record_test"},
+                        dir + "/record.log");
+  ChildProcess monitor({bin_path("picket-monitor"), "--scenario", dir + "/scenario.yaml", "--out", dir + "/live",
+                        "--no-plots", "--idle-timeout", "60"},
+                       dir + "/monitor.log");
+  ChildProcess r1({bin_path("picket-robot"), "--id", "1"}, dir + "/robot-1.log");
+  ChildProcess r2({bin_path("picket-robot"), "--id", "2"}, dir + "/robot-2.log");
+  INFO("monitor:\n" << read_file(dir + "/monitor.log") << "\nrecorder:\n" << read_file(dir + "/record.log")
+                    << "\nsim:\n" << sim.log());
+  const auto mst = monitor.wait(300s);
+  REQUIRE(mst.has_value());
+  CHECK(*mst == 0);
+  r1.signal(SIGTERM);
+  r2.signal(SIGTERM);
+  recorder.signal(SIGTERM);
+  const auto rst = recorder.wait(60s);
+  REQUIRE(rst.has_value());
+  CHECK(*rst == 0);
+  // a closed file, rosbag2's metadata.yaml beside it
+  const std::string yaml = read_file(dir + "/metadata.yaml");
+  CHECK(yaml.find("storage_identifier: mcap") != std::string::npos);
+  CHECK(yaml.find("name: /sim/truth") != std::string::npos);
+
+  // our reader: complete, every CRC checked, every picket topic there, one channel per writer with its GUIDs
+  std::map<std::string, std::uint64_t> per_topic;
+  const auto r = picket::recorder::read_mcap(mcap, [&](const auto& c, const auto&) { ++per_topic[c.topic]; });
+  INFO(r.truncation);
+  REQUIRE(r.complete);
+  CHECK(r.data_crc_checked);
+  CHECK(r.summary_crc_checked);
+  CHECK(r.chunk_crcs_checked == r.chunks);
+  for (const char* t : {"sim/truth", "sim/events", "fleet/robots", "fleet/claims", "robot/1/sonar", "robot/1/rgbd",
+                        "robot/1/wheels", "robot/2/sonar", "robot/2/rgbd", "robot/2/wheels"}) {
+    CHECK(per_topic[t] > 0);
+  }
+  for (const auto& [id, c] : r.channels) {
+    CHECK(c.message_encoding == "cdr");
+    CHECK(r.schemas.at(c.schema_id).encoding == "omgidl");
+    CHECK(c.metadata.at("dds_writer_guid").size() == 32);
+  }
+
+  // the replay: the same numbers as the live monitor
+  ChildProcess replay({bin_path("picket-monitor"), "--scenario", dir + "/scenario.yaml", "--out", dir + "/replay",
+                       "--replay", mcap, "--no-plots"},
+                      dir + "/replay.log");
+  INFO("replay:\n" << read_file(dir + "/replay.log"));
+  const auto pst = replay.wait(120s);
+  REQUIRE(pst.has_value());
+  CHECK(*pst == 0);
+  const json live = read_json(dir + "/live/metrics.json");
+  const json again = read_json(dir + "/replay/metrics.json");
+  REQUIRE(live.is_object());
+  REQUIRE(again.is_object());
+  CHECK(live["frames"].get<int>() > 150);
+  CHECK(again["frames"] == live["frames"]);
+  CHECK(again["collisions"] == live["collisions"]);
+  CHECK(again["coverage"] == live["coverage"]);
+  CHECK(again["claims"] == live["claims"]);
+  CHECK(again["claims"]["received"].get<int>() > 300);
+  // every lockstep frame made it into the file: truth, and each robot's sensors
+  CHECK(per_topic["sim/truth"] == live["frames"].get<std::uint64_t>());
+  CHECK(per_topic["robot/1/rgbd"] == per_topic["sim/truth"]);
+
+  // code we did not write: every message read (stream and index) and decoded by its embedded schema
+  const json up = upstream_check(dir, mcap);
+  CHECK(up["ok"] == true);
+  CHECK(up["messages"] == r.messages);
+  CHECK(up["messages_indexed"] == r.messages);
+  CHECK(up["decoded"] == r.messages);
+  CHECK(up["topics"]["sim/truth"]["messages"] == per_topic["sim/truth"]);
+  // what the decoder read is what the sim sent: the first truth frame is frame 0 of scenario record_test
+  CHECK(up["topics"]["sim/truth"]["sample"]["scenario"] == "record_test");
+  CHECK(up["topics"]["robot/1/rgbd"]["sample"]["color.length"].get<int>() > 0);
+}
+
+TEST_CASE("a recorder killed with SIGKILL leaves a file readable up to its last complete chunk", "[record][integration]") {
+  isolate_dds();
+  SimProcess sim(two_robots(), {"--clock", "lockstep", "--duration", "120", "--wait-robots", "1",
+                                "--wait-truth-readers", "1", "--lockstep-timeout", "30"});
+  const std::string dir = sim.dir();
+  const std::string mcap = dir + "/run.mcap";
+  ChildProcess recorder({bin_path("picket-record"), "--out", mcap, "--robots", "1", "--flush", "0.2"},
+                        dir + "/record.log");
+  ChildProcess robot({bin_path("picket-robot"), "--id", "1"}, dir + "/robot-1.log");
+  INFO("recorder:\n" << read_file(dir + "/record.log") << "\nsim:\n" << sim.log());
+  // a few seconds of recording: chunks on disk
+  const auto deadline = std::chrono::steady_clock::now() + 120s;
+  while (std::chrono::steady_clock::now() < deadline && (!fs::exists(mcap) || fs::file_size(mcap) < 200000)) {
+    std::this_thread::sleep_for(100ms);
+  }
+  REQUIRE(fs::exists(mcap));
+  REQUIRE(fs::file_size(mcap) >= 200000);
+  recorder.signal(SIGKILL);
+  REQUIRE(recorder.wait(10s).has_value());
+  std::uint64_t truth = 0;
+  const auto r = picket::recorder::read_mcap(mcap, [&](const auto& c, const auto&) { truth += c.topic == "sim/truth"; });
+  CHECK_FALSE(r.complete);
+  CHECK(r.truncation.find("Data End") != std::string::npos);
+  CHECK(r.chunks >= 1);
+  CHECK(r.chunk_crcs_checked == r.chunks);
+  CHECK(truth > 10);
+  // and the monitor replays what is there
+  ChildProcess replay({bin_path("picket-monitor"), "--scenario", dir + "/scenario.yaml", "--out", dir + "/replay",
+                       "--replay", mcap, "--no-plots"},
+                      dir + "/replay.log");
+  INFO("replay:\n" << read_file(dir + "/replay.log"));
+  const auto pst = replay.wait(60s);
+  REQUIRE(pst.has_value());
+  CHECK(*pst == 0);
+  CHECK(read_json(dir + "/replay/metrics.json")["frames"].get<std::uint64_t>() == truth);
+}
