@@ -183,3 +183,92 @@ TEST_CASE("a recorder killed with SIGKILL leaves a file readable up to its last 
   CHECK(*pst == 0);
   CHECK(read_json(dir + "/replay/metrics.json")["frames"].get<std::uint64_t>() == truth);
 }
+
+namespace {
+
+// runs `scripts/picket ARGS...` with runs under `runs_dir`; exit status and output
+std::pair<int, std::string> picket_cli(const std::string& runs_dir, std::vector<std::string> args) {
+  const std::string out = runs_dir + "/cli.out";
+  std::vector<std::string> argv{"/usr/bin/env", "PICKET_RUNS_DIR=" + runs_dir,
+                                "PICKET_BUILD_DIR=" + std::string(PICKET_BINARY_DIR), "bash",
+                                std::string(PICKET_SOURCE_DIR) + "/scripts/picket"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  ChildProcess p(argv, out);
+  const auto st = p.wait(180s);
+  return {st.value_or(-1), read_file(out)};
+}
+
+struct FleetDown {
+  std::string runs_dir;
+  ~FleetDown() {
+    try {
+      picket_cli(runs_dir, {"down", "--force"});
+    } catch (...) {
+    }
+  }
+};
+
+std::uint64_t truth_in(const std::string& file, bool& complete) {
+  std::uint64_t n = 0;
+  const auto r = picket::recorder::read_mcap(file, [&](const auto& c, const auto&) { n += c.topic == "sim/truth"; });
+  complete = r.complete && r.data_crc_checked && r.summary_crc_checked;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("picket up --record and picket record write run.mcap, and picket down closes it", "[record][integration]") {
+  const std::string runs = make_temp_dir("picket-record-cli");
+  FleetDown guard{runs};
+  const std::string scenario = std::string(PICKET_SOURCE_DIR) + "/scenarios/open_field.yaml";
+  {
+    auto [st, out] = picket_cli(runs, {"up", "--scenario", scenario, "--robots", "1", "--duration", "0", "--record",
+                                       "--no-video"});
+    INFO(out);
+    REQUIRE(st == 0);
+    CHECK(out.find("recording ") != std::string::npos);
+  }
+  const std::string run = fs::canonical(runs + "/current").string();
+  {
+    // one recorder per fleet
+    auto [st, out] = picket_cli(runs, {"record"});
+    INFO(out);
+    CHECK(st == 1);
+    CHECK(out.find("already being recorded") != std::string::npos);
+  }
+  std::this_thread::sleep_for(3s);
+  {
+    auto [st, out] = picket_cli(runs, {"down"});
+    INFO(out);
+    CHECK(st == 0);
+    CHECK(out.find("run.mcap closed (footer written") != std::string::npos);
+  }
+  bool complete = false;
+  CHECK(truth_in(run + "/run.mcap", complete) > 10);
+  CHECK(complete);
+  CHECK(fs::exists(run + "/metadata.yaml"));
+
+  // a fleet up without --record has no recording until `picket record`
+  {
+    auto [st, out] = picket_cli(runs, {"up", "--scenario", scenario, "--robots", "1", "--duration", "0", "--no-video"});
+    INFO(out);
+    REQUIRE(st == 0);
+  }
+  const std::string run2 = fs::canonical(runs + "/current").string();
+  CHECK_FALSE(fs::exists(run2 + "/run.mcap"));
+  {
+    auto [st, out] = picket_cli(runs, {"record"});
+    INFO(out);
+    CHECK(st == 0);
+    CHECK(out.find("recording the fleet to " + run2 + "/run.mcap") != std::string::npos);
+  }
+  std::this_thread::sleep_for(3s);
+  {
+    auto [st, out] = picket_cli(runs, {"down"});
+    INFO(out);
+    CHECK(st == 0);
+    CHECK(out.find("closed (footer written") != std::string::npos);
+  }
+  CHECK(truth_in(run2 + "/run.mcap", complete) > 10);
+  CHECK(complete);
+}
