@@ -261,6 +261,9 @@ def cmd_status(args):
     t = sim_time_now(run)
     if t is not None:
         print(f"truth record: sim time {t:.1f} s")
+    for p in procs["processes"]:
+        if p["kind"] == "mcap" and state_of(p) in LIVE and os.path.exists(p["argv"][2]):
+            print(f"recording {p['argv'][2]} ({os.path.getsize(p['argv'][2]) / 1e6:.1f} MB so far)")
     if status.get("refused_by_robots"):
         print(f"refused by the robots themselves (forged frames, events, claims): {status['refused_by_robots']}")
     print(f"{'name':<10} {'id':>3} {'pid':>7} {'process':<8} {'body':<8} {'follows':<8} {'answered':>8} "

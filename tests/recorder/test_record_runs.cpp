@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "picket/recorder/mcap_reader.hpp"
+#include "picket/wire/sample.hpp"
 #include "sim_harness.hpp"
 
 using namespace picket::testing;
@@ -81,6 +82,19 @@ TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream M
   ChildProcess r2({bin_path("picket-robot"), "--id", "2"}, dir + "/robot-2.log");
   INFO("monitor:\n" << read_file(dir + "/monitor.log") << "\nrecorder:\n" << read_file(dir + "/record.log")
                     << "\nsim:\n" << sim.log());
+  // an intruder override (as picket-teleop sends): a topic the recorder finds by discovery alone
+  picket::wire::Participant participant;
+  picket::wire::Writer<picket_msg_IntruderOverride> override_writer(participant, "intruder/blue/wheels",
+                                                                    picket::wire::Profile::kOverride);
+  CHECK(override_writer.wait_for_readers(2, 20s));  // the sim and the recorder
+  std::string blue = "blue";
+  for (int i = 0; i < 3; ++i) {
+    picket_msg_IntruderOverride o{};
+    o.name = picket::wire::borrow(blue);
+    o.active = false;  // hands it back to its script: the run is unchanged
+    CHECK(override_writer.write(o));
+    std::this_thread::sleep_for(50ms);
+  }
   const auto mst = monitor.wait(300s);
   REQUIRE(mst.has_value());
   CHECK(*mst == 0);
@@ -104,7 +118,7 @@ TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream M
   CHECK(r.summary_crc_checked);
   CHECK(r.chunk_crcs_checked == r.chunks);
   for (const char* t : {"sim/truth", "sim/events", "fleet/robots", "fleet/claims", "robot/1/sonar", "robot/1/rgbd",
-                        "robot/1/wheels", "robot/2/sonar", "robot/2/rgbd", "robot/2/wheels"}) {
+                        "robot/1/wheels", "robot/2/sonar", "robot/2/rgbd", "robot/2/wheels", "intruder/blue/wheels"}) {
     CHECK(per_topic[t] > 0);
   }
   for (const auto& [id, c] : r.channels) {

@@ -19,6 +19,8 @@ constexpr std::uint32_t kTake = 64;
 constexpr dds_duration_t kWait = DDS_MSECS(50);
 // the least history a recorder's reader keeps per instance (a camera frame is ~100 kB: 64 of them per robot)
 constexpr int32_t kReaderDepth = 64;
+// the most topics one recorder reads: a participant announcing endless robot ids cannot grow it past this
+constexpr std::size_t kMaxStreams = 1024;
 
 std::uint64_t unix_ns() {
   return static_cast<std::uint64_t>(
@@ -66,11 +68,24 @@ Recorder::Recorder(RecorderOptions options, wire::ShutdownSignal& shutdown)
   presence_ = std::make_unique<wire::Reader<picket_msg_RobotPresence>>(
       participant_, std::string(wire::kFleetRobotsTopic), wire::Profile::kPresence);
   for (std::uint32_t id : options_.robot_ids) add_robot(id);
+  // every writer in the domain, to find the topics of robots without presence and of intruder overrides
+  publications_ = wire::Entity(wire::check(
+      dds_create_reader(participant_.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
+      "dds_create_reader", "DCPSPublication"));
 }
 
 Recorder::~Recorder() = default;
 
 void Recorder::add_stream(const TopicSpec& spec) {
+  if (topics_.contains(spec.topic)) return;
+  if (streams_.size() >= kMaxStreams) {
+    if (++foreign_topics_ == 1 || foreign_topics_ % 1000 == 0) {
+      spdlog::warn("{} topics not recorded: the recorder reads at most {} (newest refused: {})", foreign_topics_,
+                   kMaxStreams, spec.topic);
+    }
+    return;
+  }
+  topics_.insert(spec.topic);
   auto s = std::make_unique<Stream>();
   s->spec = spec;
   s->is_rgbd = spec.type->name == "picket::msg::RgbdFrame";
@@ -104,9 +119,38 @@ void Recorder::add_stream(const TopicSpec& spec) {
 }
 
 void Recorder::add_robot(std::uint32_t id) {
-  if (!robots_.insert(id).second) return;
+  if (robots_.contains(id)) return;
+  if (streams_.size() + 3 > kMaxStreams) {
+    add_stream(robot_topics(id).front());  // refused and counted there
+    return;
+  }
+  robots_.insert(id);
   for (const TopicSpec& t : robot_topics(id)) add_stream(t);
   spdlog::info("recording robot {}'s topics", id);
+}
+
+void Recorder::discover_topics() {
+  std::array<void*, kTake> ptrs{};
+  std::array<dds_sample_info_t, kTake> info{};
+  const dds_return_t n = dds_take(publications_.handle(), ptrs.data(), info.data(), kTake, kTake);
+  if (n <= 0) return;
+  for (dds_return_t i = 0; i < n; ++i) {
+    if (!info[static_cast<std::size_t>(i)].valid_data) continue;
+    const auto* ep = static_cast<const dds_builtintopic_endpoint_t*>(ptrs[static_cast<std::size_t>(i)]);
+    if (ep->topic_name == nullptr || ep->type_name == nullptr || topics_.contains(ep->topic_name)) continue;
+    std::uint32_t robot = 0;
+    if (const auto spec = discovered_topic(ep->topic_name, ep->type_name, robot)) {
+      if (robot != 0) add_robot(robot);
+      else add_stream(*spec);
+    } else if (std::string_view(ep->topic_name).starts_with("robot/") ||
+               std::string_view(ep->topic_name).starts_with("intruder/")) {
+      if (++foreign_topics_ == 1 || foreign_topics_ % 1000 == 0) {
+        spdlog::warn("{} writers on picket-shaped topics not recorded (newest: '{}' of type '{}')", foreign_topics_,
+                     ep->topic_name, ep->type_name);
+      }
+    }
+  }
+  (void)dds_return_loan(publications_.handle(), ptrs.data(), n);
 }
 
 void Recorder::learn_robots() {
@@ -193,6 +237,7 @@ std::string Recorder::run() {
   while (!shutdown_.requested()) {
     (void)waitset_.wait(kWait);
     learn_robots();
+    discover_topics();
     for (bool more = true; more && !shutdown_.requested();) {
       more = false;
       for (auto& s : streams_) more = drain(*s) == kTake || more;

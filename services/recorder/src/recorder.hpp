@@ -62,6 +62,7 @@ class Recorder {
   void add_robot(std::uint32_t id);
   std::size_t drain(Stream& s);
   void learn_robots();
+  void discover_topics();
   void progress();
 
   RecorderOptions options_;
@@ -73,6 +74,9 @@ class Recorder {
   std::map<std::string, std::uint16_t> schema_ids_;
   std::set<std::uint32_t> robots_;
   std::unique_ptr<wire::Reader<picket_msg_RobotPresence>> presence_;  // typed: which robots exist
+  wire::Entity publications_;                 // DCPSPublication: every writer's topic, to find the rest
+  std::set<std::string> topics_;              // topics read
+  std::uint64_t foreign_topics_{0};           // writers on a picket-shaped topic with another type, or past the cap
   std::map<std::string, TopicCount> counts_;
   std::uint64_t invalid_{0};  // dispose/unregister notices (no data): not recorded
   std::chrono::steady_clock::time_point started_;

@@ -47,4 +47,33 @@ std::vector<TopicSpec> robot_topics(std::uint32_t robot_id) {
   };
 }
 
+std::optional<TopicSpec> discovered_topic(std::string_view topic, std::string_view type_name,
+                                          std::uint32_t& robot_id) {
+  robot_id = 0;
+  auto starts = [&](std::string_view p) { return topic.substr(0, p.size()) == p; };
+  if (starts("robot/")) {
+    const std::string_view rest = topic.substr(6);
+    const auto slash = rest.find('/');
+    if (slash == std::string_view::npos || slash == 0 || slash > 9) return std::nullopt;
+    std::uint64_t id = 0;
+    for (char ch : rest.substr(0, slash)) {
+      if (ch < '0' || ch > '9') return std::nullopt;
+      id = id * 10 + static_cast<std::uint64_t>(ch - '0');
+    }
+    if (id == 0 || id > 0xFFFFFFFFULL) return std::nullopt;
+    for (TopicSpec& t : robot_topics(static_cast<std::uint32_t>(id))) {
+      if (t.topic == topic && t.type->name == type_name) {
+        robot_id = static_cast<std::uint32_t>(id);
+        return t;
+      }
+    }
+    return std::nullopt;
+  }
+  if (starts("intruder/") && topic.size() > 16 && topic.substr(topic.size() - 7) == "/wheels" &&
+      type_name == "picket::msg::IntruderOverride" && topic.size() <= 128) {
+    return TopicSpec{std::string(topic), find_type(type_name), wire::Profile::kOverride};
+  }
+  return std::nullopt;
+}
+
 }  // namespace picket::recorder

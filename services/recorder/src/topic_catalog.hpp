@@ -39,4 +39,10 @@ std::vector<TopicSpec> fleet_topics();
 // One robot's topics: robot/<id>/sonar, robot/<id>/rgbd, robot/<id>/wheels.
 std::vector<TopicSpec> robot_topics(std::uint32_t robot_id);
 
+// The spec for a topic some writer publishes, when it is one of picket's per-robot or per-intruder
+// topics (robot/<id>/sonar|rgbd|wheels, intruder/<name>/wheels) with its picket type; nullopt otherwise.
+// `robot_id` is set for a robot topic.
+std::optional<TopicSpec> discovered_topic(std::string_view topic, std::string_view type_name,
+                                          std::uint32_t& robot_id);
+
 }  // namespace picket::recorder
