@@ -161,6 +161,32 @@ TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream M
   CHECK(up["topics"]["robot/1/rgbd"]["sample"]["color.length"].get<int>() > 0);
 }
 
+TEST_CASE("a recorder whose disk fills up stops with the reason and leaves a readable file", "[record][integration]") {
+  isolate_dds();
+  SimProcess sim(two_robots(), {"--clock", "lockstep", "--duration", "120", "--wait-robots", "1",
+                                "--wait-truth-readers", "1", "--lockstep-timeout", "30"});
+  const std::string dir = sim.dir();
+  const std::string mcap = dir + "/run.mcap";
+  // the file may not grow past 400 kB (ulimit -f, in kB): the write that would is refused as a full disk's is
+  ChildProcess recorder({"/bin/bash", "-c", "ulimit -f 400; exec '" + bin_path("picket-record") + "' --out '" + mcap +
+                                                "' --robots 1 --flush 0.2"},
+                        dir + "/record.log");
+  ChildProcess robot({bin_path("picket-robot"), "--id", "1"}, dir + "/robot-1.log");
+  INFO("recorder:\n" << read_file(dir + "/record.log") << "\nsim:\n" << sim.log());
+  const auto st = recorder.wait(180s);
+  REQUIRE(st.has_value());
+  CHECK(*st == 1);
+  CHECK(read_file(dir + "/record.log").find("File too large") != std::string::npos);
+  CHECK(fs::file_size(mcap) <= 400 * 1024);
+  std::uint64_t truth = 0;
+  const auto r = picket::recorder::read_mcap(mcap, [&](const auto& c, const auto&) { truth += c.topic == "sim/truth"; });
+  CHECK_FALSE(r.complete);
+  CHECK(r.chunks >= 1);
+  CHECK(r.chunk_crcs_checked == r.chunks);
+  CHECK(truth > 5);
+  CHECK_FALSE(fs::exists(dir + "/metadata.yaml"));
+}
+
 TEST_CASE("a recorder killed with SIGKILL leaves a file readable up to its last complete chunk", "[record][integration]") {
   isolate_dds();
   SimProcess sim(two_robots(), {"--clock", "lockstep", "--duration", "120", "--wait-robots", "1",

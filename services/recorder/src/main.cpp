@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <signal.h>
+
 #include <algorithm>
 #include <exception>
 #include <stdexcept>
@@ -16,6 +18,8 @@
 int main(int argc, char** argv) {
   picket::wire::ShutdownSignal shutdown;
   picket::wire::init_logging("picket-record");
+  // a file-size limit (ulimit -f) is a write error like a full disk, not a fatal signal
+  ::signal(SIGXFSZ, SIG_IGN);
   picket::recorder::RecorderOptions options;
   std::string meta;
   CLI::App app{"picket-record: every picket topic of a running fleet into an MCAP file"};
