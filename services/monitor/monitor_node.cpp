@@ -225,14 +225,8 @@ void MonitorNode::drain_truth() {
       const picket_msg_WorldTruth& msg = samples[i];
       const auto admitted = admit_truth(msg, samples.info(i));
       if (!admitted) continue;
-      TruthFrame frame = to_truth_frame(msg);
       // onto the run's timeline: a restarted sim counts from zero again
-      const std::uint64_t frame_offset = admitted->frame - frame.frame;
-      frame.frame = admitted->frame;
-      frame.t_s = admitted->t_s;
-      for (RobotSample& r : frame.robots) {
-        if (r.frames_answered > 0) r.last_answered_frame += frame_offset;
-      }
+      TruthFrame frame = to_run_frame(msg, admitted->frame, admitted->t_s);
       if (metrics_.frames() == 0) {
         spdlog::info("first truth: frame {}, sim time {:.2f} s, {} bodies", frame.frame, frame.t_s, frame.bodies.size());
         if (msg.scenario != nullptr && scenario_.name != msg.scenario) {

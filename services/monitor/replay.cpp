@@ -128,14 +128,7 @@ class Replay {
       }
     }
     if (!a) return;
-    TruthFrame frame = to_truth_frame(msg);
-    const std::uint64_t frame_offset = a->frame - frame.frame;
-    frame.frame = a->frame;
-    frame.t_s = a->t_s;
-    for (RobotSample& r : frame.robots) {
-      if (r.frames_answered > 0) r.last_answered_frame += frame_offset;
-    }
-    metrics_.add_truth(frame);
+    metrics_.add_truth(to_run_frame(msg, a->frame, a->t_s));
   }
 
   void presence(const McapChannel& c, const McapMessage& m) {

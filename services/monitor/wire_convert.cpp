@@ -128,4 +128,15 @@ std::array<float, 8> to_sonar_ranges(const picket_msg_SonarScan& m) {
   return out;
 }
 
+TruthFrame to_run_frame(const picket_msg_WorldTruth& msg, std::uint64_t run_frame, double run_t_s) {
+  TruthFrame frame = to_truth_frame(msg);
+  const std::uint64_t frame_offset = run_frame - frame.frame;
+  frame.frame = run_frame;
+  frame.t_s = run_t_s;
+  for (RobotSample& r : frame.robots) {
+    if (r.frames_answered > 0) r.last_answered_frame += frame_offset;
+  }
+  return frame;
+}
+
 }  // namespace picket::monitor

@@ -16,6 +16,10 @@ namespace picket::monitor {
 
 // A WorldTruth as a TruthFrame.
 TruthFrame to_truth_frame(const picket_msg_WorldTruth& msg);
+// A WorldTruth as a TruthFrame on the run's timeline: frame `run_frame` at `run_t_s` (what TruthSource
+// admitted it as; a restarted sim counts from zero again), its robots' last answered frames moved alike.
+// The one mapping the live monitor and the replay share.
+TruthFrame to_run_frame(const picket_msg_WorldTruth& msg, std::uint64_t run_frame, double run_t_s);
 // the most sightings and the longest name a credited claim may carry
 inline constexpr std::size_t kMaxClaimSightings = 64;
 inline constexpr std::size_t kMaxClaimString = 64;
