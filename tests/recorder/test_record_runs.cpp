@@ -312,3 +312,70 @@ TEST_CASE("picket up --record and picket record write run.mcap, and picket down 
   CHECK(truth_in(run2 + "/run.mcap", complete) > 10);
   CHECK(complete);
 }
+
+TEST_CASE("a replay believes whom the live monitor believed: a stranger's truth refused, a restarted sim a new segment",
+          "[record][integration]") {
+  // realtime, no robots: sim 1 runs ~3 s while a stranger forges truth, is stopped by a signal, sim 2 runs 3 s
+  isolate_dds();
+  const std::string scenario = two_robots();
+  auto sim1 = std::make_unique<SimProcess>(scenario, std::vector<std::string>{"--wait-truth-readers", "2"});
+  const std::string dir = sim1->dir();
+  const std::string mcap = dir + "/run.mcap";
+  ChildProcess recorder({bin_path("picket-record"), "--out", mcap}, dir + "/record.log");
+  ChildProcess monitor({bin_path("picket-monitor"), "--scenario", dir + "/scenario.yaml", "--out", dir + "/live",
+                        "--no-plots", "--idle-timeout", "20"},
+                       dir + "/monitor.log");
+  INFO("monitor:\n" << read_file(dir + "/monitor.log") << "\nrecorder:\n" << read_file(dir + "/record.log")
+                    << "\nsim 1:\n" << sim1->log());
+  auto frames_so_far = [&] {
+    const json st = read_json(dir + "/live/status.json");
+    return st.is_object() ? st.value("frames", 0) : 0;
+  };
+  auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (std::chrono::steady_clock::now() < deadline && frames_so_far() < 20) std::this_thread::sleep_for(100ms);
+  REQUIRE(frames_so_far() >= 20);
+  {
+    picket::wire::Participant stranger;
+    picket::wire::Writer<picket_msg_WorldTruth> forged(stranger, std::string(picket::wire::kSimTruthTopic),
+                                                       picket::wire::Profile::kTruth);
+    REQUIRE(forged.wait_for_readers(2, 10s));  // the monitor and the recorder
+    std::string name = "record_test";
+    for (int i = 0; i < 30; ++i) {
+      picket_msg_WorldTruth t{};
+      t.frame = (1ULL << 62) + static_cast<std::uint64_t>(i);
+      t.sim_time_ns = static_cast<std::int64_t>(1e12);
+      t.scenario = picket::wire::borrow(name);
+      forged.write(t);
+      std::this_thread::sleep_for(20ms);
+    }
+    REQUIRE(forged.wait_for_acks(DDS_SECS(5)));
+  }
+  while (std::chrono::steady_clock::now() < deadline && frames_so_far() < 50) std::this_thread::sleep_for(100ms);
+  sim1->process().signal(SIGTERM);
+  REQUIRE(sim1->process().wait(20s).has_value());
+  std::this_thread::sleep_for(2500ms);  // the old sim is gone and silent: a restart, not a stranger
+  SimProcess sim2(scenario, {"--wait-truth-readers", "2", "--duration", "3"});
+  const auto st = monitor.wait(120s);
+  REQUIRE(st.has_value());
+  CHECK(*st == 0);
+  recorder.signal(SIGTERM);
+  REQUIRE(recorder.wait(60s).has_value());
+
+  ChildProcess replay({bin_path("picket-monitor"), "--scenario", dir + "/scenario.yaml", "--out", dir + "/replay",
+                       "--replay", mcap, "--no-plots"},
+                      dir + "/replay.log");
+  INFO("replay:\n" << read_file(dir + "/replay.log"));
+  REQUIRE(replay.wait(120s).has_value());
+  const json live = read_json(dir + "/live/metrics.json");
+  const json again = read_json(dir + "/replay/metrics.json");
+  REQUIRE(live.is_object());
+  REQUIRE(again.is_object());
+  REQUIRE(live["segments"].size() == 2);
+  CHECK(again["segments"].size() == 2);
+  CHECK(live["truth_refused"].get<int>() > 0);
+  CHECK(again["truth_refused"] == live["truth_refused"]);
+  CHECK(again["frames"] == live["frames"]);
+  CHECK(again["collisions"] == live["collisions"]);
+  CHECK(again["sim_time_s"]["last_s"].get<double>() == Approx(live["sim_time_s"]["last_s"].get<double>()));
+  CHECK(again["sim_time_s"]["last_s"].get<double>() < 100.0);  // the forged far-future time is not in it
+}
