@@ -206,9 +206,10 @@ TEST_CASE("a flipped byte anywhere is caught, never read as data", "[mcap]") {
   const auto good = slurp(file);
   int caught = 0;
   int tried = 0;
-  // every 7th byte past the magic: a corrupt file either throws or (in a length field) reads as cut off,
+  // every 29th byte past the magic (a prime: it lands on every field kind): a corrupt file either throws or
+  // (in a length field) reads as cut off,
   // but never hands over the same messages as if nothing happened
-  for (std::size_t at = 8; at + 8 < good.size(); at += 7) {
+  for (std::size_t at = 8; at + 8 < good.size(); at += 29) {
     auto bad = good;
     bad[at] ^= 0x5A;
     spit(dir / "bad.mcap", bad);

@@ -4,9 +4,9 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cstring>
 #include <fstream>
 
-#include "picket/recorder/mcap_reader.hpp"
 #include "picket/wire/error.hpp"
 
 namespace picket::recorder {
@@ -264,16 +264,21 @@ void Recorder::finish() {
   for (const auto& [topic, c] : counts_) {
     if (c.skipped > 0) spdlog::info("{}: {} camera frames left out (--rgbd-every {})", topic, c.skipped, options_.rgbd_every);
   }
-  // rosbag2's metadata.yaml beside the file (read back from the file's own statistics)
-  const McapReadResult r = read_mcap(options_.out, nullptr);
-  if (!r.complete) throw McapError("mcap: " + options_.out.string() + " does not read back complete: " + r.truncation);
+  // closed means ending with the footer and the closing magic: checked on disk, not assumed (reading the
+  // whole file back would take longer than `picket down` waits on a long recording)
+  std::ifstream in(options_.out, std::ios::binary | std::ios::ate);
+  std::array<char, 8> tail{};
+  if (!in || in.tellg() < 8 || !in.seekg(-8, std::ios::end) || !in.read(tail.data(), tail.size()) ||
+      std::memcmp(tail.data(), kMcapMagic.data(), tail.size()) != 0) {
+    throw McapError("mcap: " + options_.out.string() + " does not end with the closing magic after close");
+  }
+  const McapWriterStats& st = writer_.stats();
   const auto yaml = options_.out.parent_path() / "metadata.yaml";
   std::ofstream out(yaml, std::ios::trunc);
-  out << rosbag2_metadata(options_.out.filename().string(), r.statistics.message_start_time,
-                          r.statistics.message_end_time, counts_);
+  out << rosbag2_metadata(options_.out.filename().string(), st.first_log_time, st.last_log_time, counts_);
   if (!out) throw McapError("cannot write " + yaml.string());
-  spdlog::info("closed {} ({} messages, {} chunks, footer written, every CRC read back); {}", options_.out.string(),
-               r.messages, r.chunks, yaml.string());
+  spdlog::info("closed {} ({} messages, {} chunks, summary and footer written); {}", options_.out.string(),
+               st.messages, st.chunks, yaml.string());
 }
 
 std::string rosbag2_metadata(const std::string& file_name, std::uint64_t start_ns, std::uint64_t end_ns,

@@ -136,6 +136,8 @@ void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::ui
   if (stats_.messages == 0) first_time_ = last_time_ = log_time_ns;
   first_time_ = std::min(first_time_, log_time_ns);
   last_time_ = std::max(last_time_, log_time_ns);
+  stats_.first_log_time = first_time_;
+  stats_.last_log_time = last_time_;
   ++stats_.messages;
   ++channel_counts_[channel_id];
   stats_.bytes_in += data.size();

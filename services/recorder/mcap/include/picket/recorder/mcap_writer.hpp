@@ -35,6 +35,8 @@ struct McapWriterStats {
   std::uint64_t chunks{0};
   std::uint64_t bytes_in{0};       // message payload bytes given to write()
   std::uint64_t file_bytes{0};     // bytes written to the file
+  std::uint64_t first_log_time{0};  // earliest and latest message log time (0 before any message)
+  std::uint64_t last_log_time{0};
 };
 
 class McapWriter {
