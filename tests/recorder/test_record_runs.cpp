@@ -90,7 +90,7 @@ TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream M
   std::string blue = "blue";
   for (int i = 0; i < 3; ++i) {
     picket_msg_IntruderOverride o{};
-    o.name = picket::wire::borrow(blue);
+    picket::wire::assign(o.name, blue);
     o.active = false;  // hands it back to its script: the run is unchanged
     CHECK(override_writer.write(o));
     std::this_thread::sleep_for(50ms);

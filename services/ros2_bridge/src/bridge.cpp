@@ -400,12 +400,11 @@ struct Bridge::Impl {
   }
 
   void announce() {
-    std::string policy(kDrivePolicy);
     picket_msg_RobotPresence p{};
     p.robot_id = *options.drive;
     p.session = session;
     p.pid = static_cast<std::uint32_t>(::getpid());
-    p.policy = wire::borrow(policy);
+    wire::assign(p.policy, kDrivePolicy);
     if (!presence_writer->write(p)) throw std::runtime_error("could not announce on fleet/robots");
   }
 
