@@ -48,7 +48,7 @@ def one_run(cli, loss):
 
 def summary(m):
     col = m["collisions"]
-    return {"followed": m["coverage"]["followed"]["mean"], "collisions": col["total"],
+    return {"followed": m["coverage"]["means"]["followed"], "collisions": col["total"],
             "kinds": {k: col[k] for k in ("robot_wall", "robot_obstacle", "robot_robot", "robot_intruder", "other")},
             "sim_s": m["sim_time_s"]["last_s"], "frames": m["frames"]}
 

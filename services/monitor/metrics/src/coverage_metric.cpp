@@ -47,10 +47,29 @@ void CoverageMetric::add_truth(const TruthFrame& t) {
   for (const auto& r : t.robots) {
     if (!r.online) p.offline.insert(r.robot_id);
   }
+  // in view needs no claims: counted now
+  ++frames_now_;
+  cumulative_.t_s.push_back(t.t_s);
+  double sum = 0.0;
+  for (const auto& name : names_) {
+    std::size_t& n = in_view_now_[name];
+    if (p.in_view.contains(name)) ++n;
+    auto& seen = cumulative_.seen[name];
+    seen.resize(cumulative_.t_s.size() - 1, 0.0);  // one the truth added late: zero before
+    const double fraction = static_cast<double>(n) / static_cast<double>(frames_now_);
+    seen.push_back(fraction);
+    sum += fraction;
+  }
+  cumulative_.mean_seen.push_back(names_.empty() ? kNaN : sum / static_cast<double>(names_.size()));
   pending_.push_back(std::move(p));
   while (!pending_.empty() && pending_.front().frame + settings_.settle_frames <= t.frame) {
     settle(pending_.front(), settled_);
     series_.push_back({pending_.front().t_s, settled_.mean_detected(), settled_.mean_followed(), settled_.all_followed()});
+    for (const auto& name : names_) {
+      auto& followed = cumulative_.followed[name];
+      followed.resize(series_.size() - 1, 0.0);
+      followed.push_back(settled_.fraction(settled_.intruders[name].followed_frames));
+    }
     pending_.pop_front();
   }
   prune_claims();
@@ -119,6 +138,42 @@ void CoverageMetric::settle(const Pending& p, CoverageSummary& into) const {
   if (all_measured) ++into.all_followed_measured_frames;
 }
 
+double CoverageMetric::mean_in_view_so_far() const {
+  return cumulative_.mean_seen.empty() ? kNaN : cumulative_.mean_seen.back();
+}
+
+CoverageSeries CoverageMetric::cumulative_series() const {
+  CoverageSeries out = cumulative_;
+  CoverageSummary s = settled_;
+  std::size_t n = series_.size();
+  for (const auto& p : pending_) {
+    settle(p, s);
+    ++n;
+    for (const auto& name : names_) {
+      auto& followed = out.followed[name];
+      followed.resize(n - 1, 0.0);
+      followed.push_back(s.fraction(s.intruders[name].followed_frames));
+    }
+  }
+  return out;
+}
+
+void CoverageMetric::summarise(RunSummary& into) const {
+  const CoverageSummary s = summary();
+  for (const auto& name : names_) {
+    const IntruderCoverage& c = s.intruders.at(name);
+    IntruderSummary& i = into.intruders[name];
+    i.seen_frames = c.in_view_frames;
+    i.followed_frames = c.followed_frames;
+    i.seen_fraction = s.fraction(c.in_view_frames);
+    i.followed_fraction = s.fraction(c.followed_frames);
+    i.first_seen_s = c.first_in_view_s;
+    i.first_followed_s = c.first_followed_s;
+  }
+  into.coverage_mean = s.mean_in_view();
+  into.followed_mean = s.mean_followed();
+}
+
 CoverageSummary CoverageMetric::summary() const {
   CoverageSummary s = settled_;
   for (const auto& p : pending_) settle(p, s);
@@ -167,6 +222,17 @@ void CoverageMetric::to_json(nlohmann::json& out) const {
   cov["followed_measured_is"] = "followed by a claim that measured its target's distance (depth reading), not "
                                 "only its bearing (driving toward it from beyond depth range)";
   out["first_detection_s"] = first_detected;
+  // the names earlier reports used for in view (truth pixels), kept for their readers
+  cov["min_visible_pixels"] = settings_.min_visible_pixels;
+  put(cov, "mean", s.mean_in_view());
+  nlohmann::json in_view = nlohmann::json::object();
+  nlohmann::json first_followed = nlohmann::json::object();
+  for (const auto& [name, c] : s.intruders) {
+    put(in_view, name.c_str(), s.fraction(c.in_view_frames));
+    put_opt(first_followed, name, c.first_followed_s);
+  }
+  cov["intruders"] = in_view;
+  out["first_followed_s"] = first_followed;
 }
 
 }  // namespace picket::monitor

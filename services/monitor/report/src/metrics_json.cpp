@@ -35,34 +35,6 @@ json color_json(const scenario::Color& c) { return json::array({c.r, c.g, c.b});
 
 std::string key(std::uint32_t id) { return std::to_string(id); }
 
-json latency_json(const LatencyStats& l) {
-  json o = {{"samples", l.samples}};
-  put(o, "p50", l.p50_ms);
-  put(o, "p99", l.p99_ms);
-  put(o, "max", l.max_ms);
-  return o;
-}
-
-json selection_json(const SelectionCounts& s) {
-  json o = {{"compared", s.compared},   {"agreeing", s.agreeing},
-            {"strict_agreeing", s.strict_agreeing}, {"contested", s.contested},
-            {"contested_agreeing", s.contested_agreeing}, {"unmatched", s.unmatched},
-            {"unattributed", s.unattributed}};
-  put(o, "fraction", s.fraction());
-  put(o, "strict_fraction", s.strict_fraction());
-  put(o, "contested_fraction", s.contested_fraction());
-  return o;
-}
-
-json choice_json(const ChoiceSnapshot& c) {
-  json o = {{"frame", c.frame}, {"t_s", c.t_s},       {"target", c.target},
-            {"nearest", c.nearest}, {"agrees", c.agrees}, {"true_distance_m", json::object()},
-            {"measured_distance_m", json::object()}};
-  for (const auto& [name, d] : c.true_distance_m) put(o["true_distance_m"], name, d);
-  for (const auto& [name, d] : c.measured_distance_m) put(o["measured_distance_m"], name, d);
-  return o;
-}
-
 }  // namespace
 
 json metrics_json(const RunSummary& s, const RunMetrics& m, bool partial) {
@@ -85,125 +57,20 @@ json metrics_json(const RunSummary& s, const RunMetrics& m, bool partial) {
   out["sim_time_s"] = sim;
   put(out, "rtf", s.rtf);
 
-  json col = {{"total", s.collisions.total()}};
-  for (std::size_t i = 0; i < kCollisionTypes; ++i) {
-    col[collision_type_name(static_cast<CollisionType>(i))] = s.collisions.by_type[i];
-  }
-  json episodes = json::array();
-  for (const auto& e : s.collisions.episodes) {
-    episodes.push_back({{"a", e.a}, {"b", e.b}, {"type", collision_type_name(e.type)}, {"start_s", e.start_s},
-                        {"end_s", e.end_s}, {"frames", e.last_frame - e.first_frame + 1}});
-  }
-  col["episodes"] = episodes;
-  out["collisions"] = col;
-
-  json cov = {{"intruders", json::object()},
-              {"followed", {{"intruders", json::object()}}},
-              {"min_visible_pixels", m.config().min_visible_pixels}};
-  put(cov, "mean", s.coverage_mean);
-  put(cov["followed"], "mean", s.followed_mean);
-  json first = json::object();
-  json first_followed = json::object();
+  // per intruder: its track (how far, moving since) and the frames in view / followed by body (coverage)
   json intruders = json::object();
   for (const auto& [name, i] : s.intruders) {
-    put(cov["intruders"], name, i.seen_fraction);
-    put(cov["followed"]["intruders"], name, i.followed_fraction);
-    put(first, name, i.first_seen_s);
-    put(first_followed, name, i.first_followed_s);
     json o = {{"seen_frames", i.seen_frames}, {"followed_frames", i.followed_frames}, {"path_m", i.path_m}};
     put(o, "moving_since_s", i.moving_since_s);
     intruders[name] = o;
   }
-  out["coverage"] = cov;
-  out["first_detection_s"] = first;
-  out["first_followed_s"] = first_followed;
   out["intruders"] = intruders;
-
-  json lat = latency_json(s.latency);
-  lat["robots"] = json::object();
-  json centering = json::object();
-  json sel = selection_json(s.selection);
-  sel["tie_m"] = m.config().selection_tie_m;
-  sel["robots"] = json::object();
-  json follow = json::object();
-  json dropped = json::object();
-  json clearance = json::object();
-  json robots = json::object();
-  for (const auto& [id, r] : s.robots) {
-    const std::string k = key(id);
-    lat["robots"][k] = latency_json(r.latency);
-
-    json c = {{"samples", r.centring.samples}};
-    put(c, "first_s", r.centring.first_s);
-    put(c, "last_s", r.centring.last_s);
-    put(c, "mean_abs_offset_m", r.centring.mean_abs_offset_m);
-    put(c, "max_abs_offset_m", r.centring.max_abs_offset_m);
-    put(c, "mean_gap_m", r.centring.mean_gap_m);
-    put(c, "min_gap_m", r.centring.min_gap_m);
-    put(c, "max_gap_m", r.centring.max_gap_m);
-    centering[k] = c;
-
-    json rs = selection_json(r.selection);
-    if (r.first_choice) rs["first_choice"] = choice_json(*r.first_choice);
-    if (r.last_choice) rs["last_choice"] = choice_json(*r.last_choice);
-    sel["robots"][k] = rs;
-
-    json f = {{"samples", r.follow.samples}, {"by_target", r.follow.samples_by_target}};
-    put(f, "mean_gap_m", r.follow.mean_gap_m);
-    put(f, "min_gap_m", r.follow.min_gap_m);
-    put(f, "max_gap_m", r.follow.max_gap_m);
-    put(f, "mean_centre_m", r.follow.mean_centre_m);
-    put(f, "min_centre_m", r.follow.min_centre_m);
-    put(f, "max_centre_m", r.follow.max_centre_m);
-    put(f, "mean_abs_estimate_error_m", r.follow.mean_abs_estimate_error_m);
-    follow[k] = f;
-
-    dropped[k] = r.process.frames_dropped;
-    json cl = json::object();
-    put(cl, "min_m", r.clearance.min_m);
-    if (std::isfinite(r.clearance.min_m)) cl["nearest"] = r.clearance.nearest;
-    put(cl, "at_s", r.clearance.at_s);
-    clearance[k] = cl;
-
-    robots[k] = {{"online", r.process.online},
-                 {"frames_published", r.process.frames_published},
-                 {"frames_answered", r.process.frames_answered},
-                 {"frames_dropped", r.process.frames_dropped},
-                 {"frames_late", r.process.frames_late},
-                 {"commands_rejected", r.process.commands_rejected},
-                 {"commands_clamped", r.process.commands_clamped},
-                 {"watchdog_frames", r.process.watchdog_frames},
-                 {"sessions", r.process.sessions},
-                 {"claims", r.claims},
-                 {"modes", r.modes}};
-  }
-  out["latency_ms"] = lat;
-  out["decision_us"] = latency_json(s.decision_us);
-  out["centering"] = centering;
-  out["selection_agreement"] = sel;
-  out["follow"] = follow;
-  out["frames_dropped"] = dropped;
-  out["min_clearance_m"] = clearance;
-  out["robots"] = robots;
-
-  json tables = json::array();
-  for (const auto& t : s.follow_tables) {
-    json rows = json::array();
-    for (const auto& row : t.rows) {
-      json gap = json::object();
-      json centre = json::object();
-      for (const auto& [id, d] : row.gap_m) put(gap, key(id), d);
-      for (const auto& [id, d] : row.centre_m) put(centre, key(id), d);
-      rows.push_back({{"t_s", row.t_s}, {"moved_m", row.moved_m}, {"gap_m", gap}, {"centre_m", centre}});
-    }
-    tables.push_back({{"intruder", t.intruder}, {"start_s", t.start_s}, {"robots", t.robots}, {"rows", rows}});
-  }
-  out["follow_tables"] = tables;
 
   std::size_t total_events = 0;
   for (const auto& [kind, n] : s.event_counts) total_events += n;
   out["events"] = {{"total", total_events}, {"counts", s.event_counts}};
-  // the per-metric accumulators add their own keys (claims, coverage detail, contact time, stuck)
+  // the per-metric accumulators add their own keys (claims, collisions, clearance, centring, latency and
+  // processes, selection, follow, coverage, contact time, stuck)
   for (const auto& metric : m.metrics()) metric->to_json(out);
   return out;
 }
@@ -284,7 +151,7 @@ json timeseries_json(const RunMetrics& m) {
     for (const auto& c : changes) rows.push_back({ts(c[0]), c[1] > 0.5});
     wedged[key(id)] = rows;
   }
-  const CoverageSeries& c = m.coverage_series();
+  const CoverageSeries c = m.coverage_series();
   json coverage = {{"t_s", ts_array(c.t_s)}, {"mean_seen", ts_array(c.mean_seen)}, {"seen", json::object()},
                    {"followed", json::object()}};
   for (const auto& [name, v] : c.seen) coverage["seen"][name] = ts_array(v);

@@ -16,6 +16,7 @@
 
 #include "picket/monitor/attribution.hpp"
 #include "picket/monitor/metric.hpp"
+#include "picket/monitor/run_summary.hpp"
 
 namespace picket::monitor {
 
@@ -56,10 +57,17 @@ class CoverageMetric : public Metric {
   CoverageMetric(const scenario::Scenario& scenario, const CoverageSettings& settings);
   void add_truth(const TruthFrame& frame) override;
   void add_matched_claim(const ClaimSample& claim, const TruthFrame& truth) override;
+  void summarise(RunSummary& into) const override;
   void to_json(nlohmann::json& out) const override;
 
   // everything so far, the unsettled frames included
   CoverageSummary summary() const;
+  // mean over intruders of the fraction of frames in view so far (truth only: nothing to settle;
+  // NaN before any frame or without intruders)
+  double mean_in_view_so_far() const;
+  // per frame, cumulative: in view per intruder and its mean (every frame so far), followed per
+  // intruder by body (the unsettled frames included, as they stand)
+  CoverageSeries cumulative_series() const;
   // per settled frame: time, mean detected and mean followed so far, all_followed so far
   const std::vector<std::array<double, 4>>& series() const { return series_; }
 
@@ -86,6 +94,10 @@ class CoverageMetric : public Metric {
   std::map<std::uint32_t, std::deque<Attributed>> claims_;  // per robot, by frame
   CoverageSummary settled_;
   std::vector<std::array<double, 4>> series_;
+  // in view at once (it needs no claims): frames, per intruder frames so far, cumulative series
+  std::size_t frames_now_{0};
+  std::map<std::string, std::size_t> in_view_now_;
+  CoverageSeries cumulative_;  // t_s, seen, mean_seen for every frame; followed for settled frames
 };
 
 }  // namespace picket::monitor
