@@ -6,3 +6,9 @@ picket_add_test(NAME test_monitor_runs SOURCES test_monitor_runs.cpp ../sim/sim_
   LIBS picket_wire picket_test_support nlohmann_json::nlohmann_json LABELS integration SERIAL)
 target_include_directories(test_monitor_runs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../sim)
 add_dependencies(test_monitor_runs picket-sim picket-robot picket-monitor picket-responder)
+# picket down on a loaded machine: the monitor finishes its report (plots, video) before down returns
+if(TARGET picket-probe)
+  picket_add_test(NAME test_down_under_load SOURCES test_down_under_load.cpp
+    LIBS picket_test_support nlohmann_json::nlohmann_json LABELS integration SERIAL)
+  add_dependencies(test_down_under_load picket-sim picket-robot picket-monitor picket-probe)
+endif()
