@@ -45,3 +45,7 @@ std::string claim_mode_name(picket_msg_ClaimMode mode) {
 }
 
 }  // namespace picket::wire
+
+// sensors.idl spells the RGB bound out (recording readers take no expressions there): it must stay 3 per pixel
+static_assert(picket_msg_MAX_CAMERA_COLOR_BYTES == 3 * picket_msg_MAX_CAMERA_PIXELS,
+              "sensors.idl: MAX_CAMERA_COLOR_BYTES must be 3 * MAX_CAMERA_PIXELS");
