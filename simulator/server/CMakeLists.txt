@@ -1,7 +1,7 @@
 # picket-sim: the DDS server over the world; the pure server logic is its own library (unit-tested)
 add_library(picket_server_logic STATIC src/fleet_registry.cpp src/command_gate.cpp src/spawn_planner.cpp
   src/contact_onsets.cpp src/answer_ledger.cpp src/pacing.cpp src/sensor_faults.cpp src/server_options.cpp
-  src/run_report.cpp)
+  src/run_report.cpp src/presence_desk.cpp)
 target_include_directories(picket_server_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(picket_server_logic PUBLIC picket_scenario)
 picket_add_flags(picket_server_logic)
@@ -11,7 +11,7 @@ if(NOT TARGET picket_sensors)
   return()
 endif()
 add_library(picket_server STATIC src/sim_server.cpp src/wire_convert.cpp src/robot_link.cpp src/truth_assembly.cpp
-  src/snapshot.cpp)
+  src/snapshot.cpp src/presence_intake.cpp)
 target_include_directories(picket_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(picket_server PUBLIC picket_server_logic picket_sensors picket_world picket_wire
   picket_scenario PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

@@ -1,5 +1,7 @@
 #include "picket/sim/answer_ledger.hpp"
 
+#include <algorithm>
+
 namespace picket::sim {
 
 namespace {
@@ -33,6 +35,18 @@ std::vector<std::uint32_t> LockstepBarrier::missing(
   for (const auto& [id, ledger] : robots) {
     if (ledger->awaiting()) ids.push_back(id);
   }
+  return ids;
+}
+
+std::vector<std::uint32_t> LockstepBarrier::awaited(const std::vector<Party>& online) {
+  std::vector<std::pair<std::uint32_t, const AnswerLedger*>> answering;
+  std::vector<std::uint32_t> ids;
+  for (const Party& p : online) {
+    if (p.holds_delayed) ids.push_back(p.robot_id);
+    else answering.emplace_back(p.robot_id, p.ledger);
+  }
+  for (std::uint32_t id : missing(answering)) ids.push_back(id);
+  std::sort(ids.begin(), ids.end());
   return ids;
 }
 

@@ -31,4 +31,12 @@ long FramePhases::phase_of(std::uint32_t robot_id) const {
   return static_cast<long>(((spread >> 32) * static_cast<std::uint64_t>(steps_)) >> 32);
 }
 
+std::vector<std::uint32_t> FramePhases::due_at(const std::vector<std::uint32_t>& robot_ids, long step) const {
+  std::vector<std::uint32_t> due;
+  for (std::uint32_t id : robot_ids) {
+    if (phase_of(id) == step) due.push_back(id);
+  }
+  return due;
+}
+
 }  // namespace picket::sim

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "picket/sim/answer_ledger.hpp"
+#include "picket/render/renderer.hpp"
 #include "picket/sim/command_gate.hpp"
 #include "picket/wire/participant.hpp"
 
@@ -46,8 +47,10 @@ struct RobotLink {
   // Publishes an RGB-D frame borrowing `rgb` and `depth_mm`.
   void send_rgbd(std::uint64_t frame, std::int64_t sim_time_ns, const picket_msg_CameraIntrinsics& intrinsics,
                  std::span<const std::uint8_t> rgb, std::span<const std::uint16_t> depth_mm);
-  // Holds a frame back until `held.due` (injected latency).
-  void hold(DelayedFrame held) { delayed.push_back(std::move(held)); }
+  // Publishes one sensor frame (`image`, if any, then the sonar), or with `latency_ms` > 0 (injected
+  // latency) holds a copy of it back until then.
+  void send_or_hold(const picket_msg_SonarScan& scan, const picket_msg_CameraIntrinsics& intrinsics,
+                    const render::Frame* image, double latency_ms);
   // Sends the held frames due at `now`; returns when the next one is due, if any.
   std::optional<std::chrono::steady_clock::time_point> send_due(std::chrono::steady_clock::time_point now);
 

@@ -1,9 +1,9 @@
 // the server loop: presence -> spawn / take-over / offline; commands -> admission -> watchdog -> wheels;
 // sensors, truth and events out; lockstep waits for answers, realtime paces and spreads robots over the
-// sensor period. What the loop decides is in pure units beside it (options, registry, spawn planner,
-// admission, answer ledger, lockstep barrier, pacer, stall guard, contact onsets, sensor faults, run
-// report); the wire is in wire_convert, a robot's writers and held frames in robot_link, the truth frame
-// in truth_assembly.
+// sensor period. What the loop decides is in pure units beside it (options, registry, presence desk,
+// spawn planner, admission, answer ledger, lockstep barrier, start quorum, pacer, stall guard, contact
+// onsets, sensor faults, run report); the wire is in wire_convert, fleet/robots in presence_intake, a
+// robot's writers and held frames in robot_link, the truth frame in truth_assembly.
 #include "picket/sim/sim_server.hpp"
 
 #include <spdlog/spdlog.h>
@@ -18,10 +18,12 @@
 #include "picket/sim/fleet_registry.hpp"
 #include "picket/sim/ode_handles.hpp"
 #include "picket/sim/pacing.hpp"
+#include "picket/sim/presence_desk.hpp"
 #include "picket/sim/run_report.hpp"
 #include "picket/sim/sensor_pool.hpp"
 #include "picket/sim/spawn_planner.hpp"
 #include "picket/sim/world.hpp"
+#include "presence_intake.hpp"
 #include "robot_link.hpp"
 #include "truth_assembly.hpp"
 #include "wire_convert.hpp"
@@ -66,7 +68,7 @@ struct SimServer::Impl {
         faults(options.faults),
         fault_file(options.fault_file),
         waitset(participant),
-        presence(participant, std::string(wire::kFleetRobotsTopic), wire::Profile::kPresence),
+        presence(participant),
         truth_writer(participant, std::string(wire::kSimTruthTopic), wire::Profile::kTruth),
         event_writer(participant, std::string(wire::kSimEventsTopic), wire::Profile::kEvent) {
     validate(options);
@@ -130,16 +132,9 @@ struct SimServer::Impl {
   void realtime_frame() {
     for (long s = 0; s < steps_per_frame && !shutdown.requested(); ++s) {
       const auto t0 = Clock::now();
-      auto at_step = [&](const std::vector<std::uint32_t>& ids) {
-        std::vector<std::uint32_t> due;
-        for (std::uint32_t id : ids) {
-          if (phases.phase_of(id) == s) due.push_back(id);
-        }
-        return due;
-      };
       if (s == 0) apply_overrides();
-      for (std::uint32_t id : at_step(all_link_ids())) apply_command(id);
-      send_frames(at_step(registry.online_ids()));
+      for (std::uint32_t id : phases.due_at(all_link_ids(), s)) apply_command(id);
+      send_frames(phases.due_at(registry.online_ids(), s));
       if (s == 0) publish_truth();
       world.step();
       busy_s += seconds_since(t0);
@@ -147,78 +142,50 @@ struct SimServer::Impl {
     }
   }
 
-  // ---- presence: spawn, take over, refuse, offline
+  // ---- presence: spawn, take over, refuse (the desk decides); offline when a process's writer is gone
   void handle_presence() {
-    struct Announced {
-      PresenceRead read;
-      PresenceInfo info;
-    };
-    std::vector<Announced> announced;
-    for (;;) {
-      auto samples = presence.take();
-      if (samples.empty()) break;
-      for (std::size_t i = 0; i < samples.size(); ++i) {
-        if (!samples.info(i).valid_data) continue;
-        const auto who = presence.publication_identity(samples.info(i).publication_handle);
-        if (!who) continue;  // its writer is gone already
-        const PresenceRead r = from_wire(samples[i]);
-        announced.push_back({r, {r.robot_id, r.session, who->writer, who->participant}});
-      }
-    }
-    // in id order, so robots announced together spawn in the same order every run (determinism)
-    std::stable_sort(announced.begin(), announced.end(),
-                     [](const Announced& a, const Announced& b) { return a.read.robot_id < b.read.robot_id; });
-    for (const Announced& a : announced) on_presence(a.read, a.info);
-    // liveliness: an owner whose presence writer is no longer matched is gone, unless the silence was ours
-    if (stall.in_grace(wall_s())) return;
-    std::vector<Guid> live;
-    for (dds_instance_handle_t h : presence.matched_publications()) {
-      if (auto who = presence.publication_identity(h)) live.push_back(who->writer);
-    }
-    for (std::uint32_t id : registry.on_live_writers(live)) {
+    for (const Announcement& a : presence.take()) on_announced(a);
+    if (stall.in_grace(wall_s())) return;  // the silence was ours, not theirs
+    for (std::uint32_t id : registry.on_live_writers(presence.live_writers())) {
       RobotLink& link = *links.at(id);
       link.watchdog.clear();
       world.set_wheel_speeds(id, 0.0, 0.0);
       link.applied_left = link.applied_right = 0.0;
-      emit(picket_msg_EVENT_OFFLINE, id, registry.find(id)->session, robot_name(id),
-           "process gone (liveliness lost); body stopped and left in place");
+      emit(picket_msg_EVENT_OFFLINE, id, registry.find(id)->session, robot_name(id), std::string(offline_text()));
     }
   }
 
-  void on_presence(const PresenceRead& p, const PresenceInfo& info) {
-    switch (registry.on_presence(info)) {
-      case PresenceVerdict::kNewRobot: spawn(p); break;
-      case PresenceVerdict::kTakeOver:
-        links.at(p.robot_id)->watchdog.clear();
-        emit(picket_msg_EVENT_TAKEN_OVER, p.robot_id, p.session, robot_name(p.robot_id),
-             "pid " + std::to_string(p.pid) + " took the body over");
+  void on_announced(const Announcement& a) {
+    const std::uint32_t id = a.info.robot_id;
+    const PresenceStep step = on_announcement(registry, a);
+    switch (step.action) {
+      case PresenceAction::kSpawn: spawn(a); break;
+      case PresenceAction::kTakeOver:
+        links.at(id)->watchdog.clear();
+        emit(picket_msg_EVENT_TAKEN_OVER, id, a.info.session, robot_name(id), step.detail);
         break;
-      case PresenceVerdict::kDuplicateRefused:
-        emit(picket_msg_EVENT_DUPLICATE_REFUSED, p.robot_id, p.session, robot_name(p.robot_id),
-             "robot " + std::to_string(p.robot_id) + " is already driven by a live process (session " +
-                 std::to_string(registry.find(p.robot_id)->session) + "); pid " + std::to_string(p.pid) +
-                 " refused (writer " + wire::guid_text(info.writer) + ")");
+      case PresenceAction::kRefuse:
+        emit(picket_msg_EVENT_DUPLICATE_REFUSED, id, a.info.session, robot_name(id), step.detail);
         break;
-      case PresenceVerdict::kRefreshed:
-      case PresenceVerdict::kAlreadyRefused: break;
+      case PresenceAction::kNone: break;
     }
   }
 
-  void spawn(const PresenceRead& p) {
-    const std::uint32_t id = p.robot_id;
-    const SpawnPlan plan = spawn_planner.plan(id, p.asked, [this](const scenario::Pose2& pose) {
+  void spawn(const Announcement& a) {
+    const std::uint32_t id = a.info.robot_id;
+    const SpawnPlan plan = spawn_planner.plan(id, a.asked, [this](const scenario::Pose2& pose) {
       return world.is_pose_free(pose, scenario::kPioneerFootprintRadius_m);
     });
     if (!plan.pose) {
       registry.drop(id);
-      emit(picket_msg_EVENT_SPAWN_FAILED, id, p.session, robot_name(id), plan.failure);
+      emit(picket_msg_EVENT_SPAWN_FAILED, id, a.info.session, robot_name(id), plan.failure);
       return;
     }
     world.add_robot(id, *plan.pose);
     registry.set_body(id);
     links.emplace(id, std::make_unique<RobotLink>(participant, id, scenario.physics.watchdog_s));
     links.at(id)->wheels.attach_to(waitset.handle());
-    emit(picket_msg_EVENT_SPAWNED, id, p.session, robot_name(id), spawn_text(plan, p.pid));
+    emit(picket_msg_EVENT_SPAWNED, id, a.info.session, robot_name(id), spawn_text(plan, a.pid));
   }
 
   // ---- commands: admission by DDS identity, the gate, the watchdog, the answer ledger
@@ -337,27 +304,9 @@ struct SimServer::Impl {
         if (v.pixels > 0) views.push_back({id, v.name, v.pixels, static_cast<float>(v.distance_m)});
       }
     }
-    const double latency_ms = faults.for_robot(id).latency_ms;
-    if (latency_ms <= 0.0) {
-      if (view != nullptr) {
-        link.send_rgbd(frame, t_ns, to_intrinsics(camera.model()), view->frame.rgb, view->frame.depth_mm);
-      }
-      link.send_sonar(s);
-      return;
-    }
-    DelayedFrame d;
-    d.due = Clock::now() +
-            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(latency_ms));
-    d.sonar = s;
-    d.frame = frame;
-    d.sim_time_ns = t_ns;
-    if (view != nullptr) {
-      d.has_rgbd = true;
-      d.intrinsics = to_intrinsics(camera.model());
-      d.rgb = view->frame.rgb;
-      d.depth_mm = view->frame.depth_mm;
-    }
-    link.hold(std::move(d));
+    const picket_msg_CameraIntrinsics intrinsics = view != nullptr ? to_intrinsics(camera.model())
+                                                                   : picket_msg_CameraIntrinsics{};
+    link.send_or_hold(s, intrinsics, view != nullptr ? &view->frame : nullptr, faults.for_robot(id).latency_ms);
   }
 
   // Sends the delayed frames that are due; returns the wall seconds until the next one (or `cap_s`).
@@ -435,17 +384,12 @@ struct SimServer::Impl {
 
   // the online robots that owe an answer, or are owed a held frame
   std::vector<std::uint32_t> awaited() const {
-    std::vector<std::pair<std::uint32_t, const AnswerLedger*>> online;
-    std::vector<std::uint32_t> held;
+    std::vector<LockstepBarrier::Party> online;
     for (std::uint32_t id : registry.online_ids()) {
       const RobotLink& l = *links.at(id);
-      if (!l.delayed.empty()) held.push_back(id);
-      else online.emplace_back(id, &l.ledger);
+      online.push_back({id, &l.ledger, !l.delayed.empty()});
     }
-    std::vector<std::uint32_t> ids = LockstepBarrier::missing(online);
-    ids.insert(ids.end(), held.begin(), held.end());
-    std::sort(ids.begin(), ids.end());
-    return ids;
+    return LockstepBarrier::awaited(online);
   }
 
   // realtime: sleep (reading commands as they come) until the wall clock catches up with sim time
@@ -460,39 +404,41 @@ struct SimServer::Impl {
     }
   }
 
-  // a monitor started beside the sim must not miss the first frames of its report
+  // ---- before the run: a monitor started beside the sim must not miss the first frames of its report;
+  // in lockstep, the first frame waits for the robots the run was started with
   void wait_for_truth_readers() {
-    if (options.wait_truth_readers <= 0) return;
-    const auto t0 = Clock::now();
-    while (!shutdown.requested() &&
-           truth_writer.matched_readers() < static_cast<std::uint32_t>(options.wait_truth_readers)) {
-      if (seconds_since(t0) > options.wait_truth_readers_timeout_s) {
-        spdlog::warn("only {} of {} truth readers after {:.0f} s; starting anyway", truth_writer.matched_readers(),
-                     options.wait_truth_readers, options.wait_truth_readers_timeout_s);
-        return;
-      }
-      waitset.wait(DDS_MSECS(20));
-    }
+    const StartQuorum quorum(options.wait_truth_readers, options.wait_truth_readers_timeout_s);
+    auto matched = [this] { return static_cast<int>(truth_writer.matched_readers()); };
+    if (wait_for_quorum(quorum, DDS_MSECS(20), matched, [] {})) return;
+    spdlog::warn("only {} of {} truth readers after {:.0f} s; starting anyway", matched(), quorum.want(),
+                 quorum.timeout_s());
   }
 
   void wait_for_robots() {
     if (!lockstep() || options.wait_robots <= 0) return;
-    const auto t0 = Clock::now();
     spdlog::info("lockstep: waiting for {} robots to come online", options.wait_robots);
-    auto ready = [this] {
+    const StartQuorum quorum(options.wait_robots, options.wait_robots_timeout_s);
+    auto linked = [this] {
       int n = 0;
       for (std::uint32_t id : registry.online_ids()) n += links.at(id)->linked() ? 1 : 0;
       return n;
     };
-    while (!shutdown.requested() && ready() < options.wait_robots) {
-      if (seconds_since(t0) > options.wait_robots_timeout_s) {
-        spdlog::warn("lockstep: only {} of {} robots online after {:.0f} s; starting anyway",
-                     registry.online_ids().size(), options.wait_robots, options.wait_robots_timeout_s);
-        return;
-      }
-      waitset.wait(DDS_MSECS(50));
-      handle_presence();
+    if (wait_for_quorum(quorum, DDS_MSECS(50), linked, [this] { handle_presence(); })) return;
+    spdlog::warn("lockstep: only {} of {} robots online after {:.0f} s; starting anyway",
+                 registry.online_ids().size(), quorum.want(), quorum.timeout_s());
+  }
+
+  // Polls every `poll` (then runs `between`) until `count()` meets `quorum` or a signal; false: gave up.
+  template <class Count, class Between>
+  bool wait_for_quorum(const StartQuorum& quorum, dds_duration_t poll, Count count, Between between) {
+    const auto t0 = Clock::now();
+    while (!shutdown.requested()) {
+      const StartQuorum::State state = quorum.check(count(), seconds_since(t0));
+      if (state != StartQuorum::State::kWaiting) return state == StartQuorum::State::kMet;
+      waitset.wait(poll);
+      between();
     }
+    return true;
   }
 
   // ---- health and command issues: at most one line per kind per period, as warnings and sim/events
@@ -606,7 +552,7 @@ struct SimServer::Impl {
   TruthMessage truth_message;
   wire::Participant participant;
   wire::WaitSet waitset;
-  wire::Reader<picket_msg_RobotPresence> presence;
+  PresenceIntake presence;
   wire::Writer<picket_msg_WorldTruth> truth_writer;
   wire::Writer<picket_msg_SimEvent> event_writer;
   std::map<std::string, std::unique_ptr<wire::Reader<picket_msg_IntruderOverride>>> overrides;

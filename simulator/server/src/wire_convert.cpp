@@ -76,10 +76,10 @@ picket_msg_RgbdFrame to_rgbd_sample(std::uint32_t robot_id, std::uint64_t frame,
   return f;
 }
 
-PresenceRead from_wire(const picket_msg_RobotPresence& p) {
-  PresenceRead r;
-  r.robot_id = p.robot_id;
-  r.session = p.session;
+Announcement from_wire(const picket_msg_RobotPresence& p) {
+  Announcement r;
+  r.info.robot_id = p.robot_id;
+  r.info.session = p.session;
   r.pid = p.pid;
   if (p.has_pose) r.asked = scenario::Pose2{p.x_m, p.y_m, p.yaw_rad};
   return r;

@@ -11,6 +11,7 @@
 #include "picket/render/renderer.hpp"
 #include "picket/sim/command_gate.hpp"
 #include "picket/sim/contact_onsets.hpp"
+#include "picket/sim/presence_desk.hpp"
 #include "picket/sim/sonar.hpp"
 #include "picket/sim/world.hpp"
 #include "picket/wire/topics.hpp"
@@ -71,14 +72,6 @@ struct TruthFrame {
   std::vector<RobotStatus> robots;
 };
 
-// a presence sample, read
-struct PresenceRead {
-  std::uint32_t robot_id{0};
-  std::uint64_t session{0};
-  std::uint32_t pid{0};
-  std::optional<scenario::Pose2> asked;  // the spawn pose it asks for
-};
-
 // an intruder override sample, read
 struct OverrideRead {
   bool active{false};
@@ -101,7 +94,8 @@ picket_msg_CameraIntrinsics to_intrinsics(const render::CameraModel& model);
 picket_msg_RgbdFrame to_rgbd_sample(std::uint32_t robot_id, std::uint64_t frame, std::int64_t sim_time_ns,
                                     const picket_msg_CameraIntrinsics& intrinsics, std::span<const std::uint8_t> rgb,
                                     std::span<const std::uint16_t> depth_mm);
-PresenceRead from_wire(const picket_msg_RobotPresence& presence);
+// A presence sample as an announcement (the writer's identity is the reader's to add).
+Announcement from_wire(const picket_msg_RobotPresence& presence);
 OverrideRead from_wire(const picket_msg_IntruderOverride& override_sample);
 
 // a truth sample and the element arrays it borrows

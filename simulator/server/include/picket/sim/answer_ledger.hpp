@@ -59,6 +59,16 @@ class LockstepBarrier {
   // The ids of `robots` (id, ledger) that still owe an answer, in the order given.
   static std::vector<std::uint32_t> missing(const std::vector<std::pair<std::uint32_t, const AnswerLedger*>>& robots);
 
+  // an online robot as the barrier sees it
+  struct Party {
+    std::uint32_t robot_id{0};
+    const AnswerLedger* ledger{nullptr};
+    bool holds_delayed{false};  // a frame held back by injected latency is still to be sent to it
+  };
+  // The ids the frame still waits for, ascending: those owing an answer to their newest frame, and those
+  // owed a held frame (their answer can only come after it).
+  static std::vector<std::uint32_t> awaited(const std::vector<Party>& online);
+
  private:
   double timeout_s_;
   double deadline_s_{0.0};

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 namespace picket::sim {
 
@@ -62,10 +63,35 @@ class FramePhases {
   // The step (0 .. steps_per_frame-1) of each period at which robot `robot_id` is sensed and sent
   // (Fibonacci hashing of the id: consecutive ids land far apart).
   long phase_of(std::uint32_t robot_id) const;
+  // The ids of `robot_ids` whose phase is `step`, in the order given.
+  std::vector<std::uint32_t> due_at(const std::vector<std::uint32_t>& robot_ids, long step) const;
   long steps_per_frame() const { return steps_; }
 
  private:
   long steps_;
+};
+
+// Before the run: wait until `want` peers are there (robots online, truth readers matched), but give up
+// after `timeout_s` of wall time and start anyway.
+class StartQuorum {
+ public:
+  enum class State {
+    kMet,      // enough are there (or none are wanted)
+    kWaiting,  // not yet, and time is left
+    kGaveUp,   // not yet, and the timeout has passed
+  };
+  StartQuorum(int want, double timeout_s) : want_(want), timeout_s_(timeout_s) {}
+  // Where the wait stands with `have` there after `elapsed_s` wall seconds of waiting.
+  State check(int have, double elapsed_s) const {
+    if (have >= want_) return State::kMet;
+    return elapsed_s > timeout_s_ ? State::kGaveUp : State::kWaiting;
+  }
+  int want() const { return want_; }
+  double timeout_s() const { return timeout_s_; }
+
+ private:
+  int want_;
+  double timeout_s_;
 };
 
 // Something done at most once per wall-clock period (progress lines, health reports), or when forced.
