@@ -234,17 +234,78 @@ World::World(const scenario::Scenario& scenario) : scenario_(scenario), step_s_(
     vehicle.drive = DiffDriveGeometry{layout.wheel_radius_m, layout.track_m, physics.max_wheel_speed_rad_s};
     intruders_.emplace(intruder.name, vehicle_index);
   }
+  index_statics();
 }
 
 World::World(World&&) noexcept = default;
 
+namespace {
+// a geom's axis-aligned box on the floor, as a footprint
+scenario::Footprint floor_box(dGeomID geom) {
+  dReal aabb[6];
+  dGeomGetAABB(geom, aabb);
+  return scenario::Footprint::box({0.5 * (aabb[0] + aabb[1]), 0.5 * (aabb[2] + aabb[3]), 0.0}, aabb[1] - aabb[0],
+                                  aabb[3] - aabb[2]);
+}
+// slack around a vehicle's box when looking for static geoms whose AABB may touch it
+constexpr double kStaticQueryMargin_m = 0.05;
+}  // namespace
+
+void World::index_statics() {
+  std::vector<scenario::Footprint> boxes;
+  boxes.reserve(static_geoms_.size());
+  for (const OdeGeom& g : static_geoms_) boxes.push_back(floor_box(g.get()));
+  static_grid_.emplace(scenario::FootprintGrid::cell_for(boxes, kStaticQueryMargin_m));
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    static_grid_->insert(i, boxes[i]);
+    dGeomDisable(static_geoms_[i].get());
+  }
+}
+
+void World::enable_statics_near_vehicles() {
+  for (const Vehicle& v : vehicles_) {
+    // the union of the vehicle's geoms' boxes (as ODE is about to compute them)
+    double lo_x = std::numeric_limits<double>::infinity(), lo_y = lo_x, hi_x = -lo_x, hi_y = -lo_x;
+    for (dGeomID g : {v.chassis_geom.get(), v.caster_geom.get(), v.wheel_left_geom.get(), v.wheel_right_geom.get(),
+                      v.wheel_left_ground.get(), v.wheel_right_ground.get()}) {
+      dReal aabb[6];
+      dGeomGetAABB(g, aabb);
+      lo_x = std::min(lo_x, static_cast<double>(aabb[0]));
+      hi_x = std::max(hi_x, static_cast<double>(aabb[1]));
+      lo_y = std::min(lo_y, static_cast<double>(aabb[2]));
+      hi_y = std::max(hi_y, static_cast<double>(aabb[3]));
+    }
+    if (!std::isfinite(lo_x) || !std::isfinite(hi_x) || !std::isfinite(lo_y) || !std::isfinite(hi_y)) {
+      // a vehicle ODE lost track of: every static geom may meet it, as before this index
+      for (std::size_t i = 0; i < static_geoms_.size(); ++i) {
+        if (dGeomIsEnabled(static_geoms_[i].get()) == 0) {
+          dGeomEnable(static_geoms_[i].get());
+          statics_enabled_.push_back(i);
+        }
+      }
+      return;
+    }
+    const scenario::Footprint box =
+        scenario::Footprint::box({0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y), 0.0}, hi_x - lo_x, hi_y - lo_y);
+    for (std::size_t i : static_grid_->near(box, kStaticQueryMargin_m)) {
+      if (dGeomIsEnabled(static_geoms_[i].get()) != 0) continue;
+      dGeomEnable(static_geoms_[i].get());
+      statics_enabled_.push_back(i);
+    }
+  }
+}
+
+void World::disable_statics() {
+  for (std::size_t i : statics_enabled_) dGeomDisable(static_geoms_[i].get());
+  statics_enabled_.clear();
+}
+
 World::~World() = default;
 
 std::size_t World::add_record(BodyRecord record) {
-  for (const BodyRecord& existing : records_) {
-    if (existing.name == record.name) {
-      throw std::invalid_argument("body name '" + record.name + "' is used twice");
-    }
+  // a set, not a scan of the records: a world of 50,000 obstacles must not be built in quadratic time
+  if (!record_names_.insert(record.name).second) {
+    throw std::invalid_argument("body name '" + record.name + "' is used twice");
   }
   records_.push_back(std::move(record));
   return records_.size() - 1;
@@ -668,7 +729,9 @@ void World::step() {
   step_pairs_.clear();
   island_parent_.resize(vehicles_.size());
   for (std::size_t v = 0; v < vehicles_.size(); ++v) island_parent_[v] = v;
+  enable_statics_near_vehicles();
   dSpaceCollide(space_.get(), this, &World::near_callback);
+  disable_statics();
   if (largest_island() <= kDirectSolverMaxVehicles) {
     dWorldStep(world_.get(), step_s_);
   } else {

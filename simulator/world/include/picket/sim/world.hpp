@@ -12,6 +12,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -174,6 +175,9 @@ class World {
   void apply_wheels(Vehicle& vehicle, double left_rad_s, double right_rad_s);
   void drive_intruders();
   void move_obstacles();
+  void index_statics();
+  void enable_statics_near_vehicles();
+  void disable_statics();
   void tag_geom(dGeomID geom, std::size_t body_index, int role, unsigned long category,
                 unsigned long collides, bool sensed);
   static void near_callback(void* data, dGeomID a, dGeomID b);
@@ -192,10 +196,16 @@ class World {
   OdeJointGroup contact_group_;
   OdeGeom floor_;
   std::vector<OdeGeom> static_geoms_;
+  // ODE's hash space clears an n x n bit matrix on every collide, n its enabled geoms (312 MB a step at
+  // 50,000 obstacles): the static geoms stay disabled, and each step enables only those that come near a
+  // vehicle (the only bodies whose contacts count), so ODE reports the same pairs, in the same order
+  std::optional<scenario::FootprintGrid> static_grid_;  // static_geoms_ by index, over their AABBs
+  std::vector<std::size_t> statics_enabled_;           // indices enabled for this step
   std::vector<Mover> movers_;
   std::vector<Vehicle> vehicles_;
 
   std::vector<BodyRecord> records_;
+  std::unordered_set<std::string> record_names_;  // every record's name (names are unique)
   std::vector<SensedGeom> sensed_;
   std::map<std::uint32_t, std::size_t> robots_;        // id -> vehicle index
   std::map<std::string, std::size_t> intruders_;       // name -> vehicle index
