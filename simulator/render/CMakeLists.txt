@@ -2,6 +2,8 @@
 add_library(picket_render STATIC src/renderer.cpp)
 target_include_directories(picket_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(picket_render PUBLIC cxx_std_20)
+# header-only: the thesis's numbers (the Kinect's range)
+target_link_libraries(picket_render PUBLIC picket_thesis)
 # no fused multiply-add contraction: the same inputs give the same bits on every machine
 target_compile_options(picket_render PRIVATE -ffp-contract=off)
 picket_add_flags(picket_render)

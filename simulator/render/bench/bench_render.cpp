@@ -19,8 +19,9 @@ namespace {
 using picket::render::CameraModel;
 using picket::render::CameraPose;
 using picket::render::Frame;
+using picket::render::box_prism;
+using picket::render::cylinder_prism;
 using picket::render::Prism;
-using picket::render::PrismShape;
 using picket::render::Rgb8;
 using picket::render::Scene;
 
@@ -33,9 +34,9 @@ constexpr int kObstaclesPerSide = 12;     // 24 along the passage, plus one at i
 constexpr double kPassageStartX = -12.0;  // first obstacle
 constexpr double kPassageStepX = 1.0;     // obstacle spacing
 constexpr double kPassageHalfWidth = 1.6;
-constexpr double kRobotHalfX = 0.225;  // pioneer 3-dx, 0.45 x 0.38 x 0.24 m
-constexpr double kRobotHalfY = 0.19;
-constexpr double kRobotHeight = 0.24;
+constexpr double kRobotHalfX = 0.5 * picket::thesis::kPioneerLength_m;  // pioneer 3-dx
+constexpr double kRobotHalfY = 0.5 * picket::thesis::kPioneerWidth_m;
+constexpr double kRobotHeight = picket::thesis::kPioneerHeight_m;
 constexpr double kCameraHeight = 0.32;  // kinect on top of the robot
 constexpr double kIntruderRadius = 0.25;
 constexpr double kIntruderHeight = 0.5;
@@ -59,45 +60,18 @@ RobotStart robot_start(int r) {
           static_cast<std::uint16_t>(kRobotIdBase + r + 1)};
 }
 
-Prism box(double x, double y, double yaw, double hx, double hy, double z_max, Rgb8 color,
-          std::uint16_t id) {
-  Prism p;
-  p.shape = PrismShape::kBox;
-  p.x_m = x;
-  p.y_m = y;
-  p.yaw_rad = yaw;
-  p.half_x_m = hx;
-  p.half_y_m = hy;
-  p.z_max_m = z_max;
-  p.color = color;
-  p.object_id = id;
-  return p;
-}
-
-Prism cylinder(double x, double y, double radius, double z_max, Rgb8 color, std::uint16_t id) {
-  Prism p;
-  p.shape = PrismShape::kCylinder;
-  p.x_m = x;
-  p.y_m = y;
-  p.radius_m = radius;
-  p.z_max_m = z_max;
-  p.color = color;
-  p.object_id = id;
-  return p;
-}
-
 Scene thesis_like_scene() {
   Scene scene;
   const Rgb8 wall{180, 170, 150};
   std::uint16_t id = 1;
   scene.prisms.push_back(
-      box(0.0, kArenaHalfY, 0.0, kArenaHalfX, kWallHalfThick, kWallHeight, wall, id++));
+      box_prism(0.0, kArenaHalfY, 0.0, kArenaHalfX, kWallHalfThick, 0.0, kWallHeight, wall, id++));
   scene.prisms.push_back(
-      box(0.0, -kArenaHalfY, 0.0, kArenaHalfX, kWallHalfThick, kWallHeight, wall, id++));
+      box_prism(0.0, -kArenaHalfY, 0.0, kArenaHalfX, kWallHalfThick, 0.0, kWallHeight, wall, id++));
   scene.prisms.push_back(
-      box(kArenaHalfX, 0.0, 0.0, kWallHalfThick, kArenaHalfY, kWallHeight, wall, id++));
+      box_prism(kArenaHalfX, 0.0, 0.0, kWallHalfThick, kArenaHalfY, 0.0, kWallHeight, wall, id++));
   scene.prisms.push_back(
-      box(-kArenaHalfX, 0.0, 0.0, kWallHalfThick, kArenaHalfY, kWallHeight, wall, id++));
+      box_prism(-kArenaHalfX, 0.0, 0.0, kWallHalfThick, kArenaHalfY, 0.0, kWallHeight, wall, id++));
   // the passage: alternating boxes and cylinders on both sides, slightly irregular
   id = kObstacleIdBase;
   for (int i = 0; i < kObstaclesPerSide; ++i) {
@@ -107,24 +81,24 @@ Scene thesis_like_scene() {
     for (const double side : {1.0, -1.0}) {
       const double y = side * (kPassageHalfWidth + 0.3 + jitter);
       if ((i + (side > 0 ? 0 : 1)) % 2 == 0) {
-        scene.prisms.push_back(box(x, y, 0.2 * i, 0.3, 0.25, 0.6 + 0.05 * i, color, id++));
+        scene.prisms.push_back(box_prism(x, y, 0.2 * i, 0.3, 0.25, 0.0, 0.6 + 0.05 * i, color, id++));
       } else {
-        scene.prisms.push_back(cylinder(x, y, 0.25, 0.8, color, id++));
+        scene.prisms.push_back(cylinder_prism(x, y, 0.25, 0.0, 0.8, color, id++));
       }
     }
   }
-  scene.prisms.push_back(box(1.0, 3.0, 0.5, 0.5, 0.4, 0.7, {100, 100, 140}, id++));
+  scene.prisms.push_back(box_prism(1.0, 3.0, 0.5, 0.5, 0.4, 0.0, 0.7, {100, 100, 140}, id++));
   // 4 robots at the start of the passage, 2 intruders in the open area
   const Rgb8 robot_color{200, 40, 40};
   for (int r = 0; r < kRobots; ++r) {
     const RobotStart start = robot_start(r);
     scene.prisms.push_back(
-        box(start.x, start.y, 0.0, kRobotHalfX, kRobotHalfY, kRobotHeight, robot_color, start.id));
+        box_prism(start.x, start.y, 0.0, kRobotHalfX, kRobotHalfY, 0.0, kRobotHeight, robot_color, start.id));
   }
   scene.prisms.push_back(
-      cylinder(6.0, 2.0, kIntruderRadius, kIntruderHeight, {30, 60, 220}, kBlueIntruderId));
+      cylinder_prism(6.0, 2.0, kIntruderRadius, 0.0, kIntruderHeight, {30, 60, 220}, kBlueIntruderId));
   scene.prisms.push_back(
-      cylinder(7.5, -2.5, kIntruderRadius, kIntruderHeight, {40, 200, 60}, kGreenIntruderId));
+      cylinder_prism(7.5, -2.5, kIntruderRadius, 0.0, kIntruderHeight, {40, 200, 60}, kGreenIntruderId));
   return scene;
 }
 

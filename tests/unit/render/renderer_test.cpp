@@ -18,6 +18,8 @@ using picket::render::CameraPose;
 using picket::render::Frame;
 using picket::render::kBackgroundColor;
 using picket::render::Light;
+using picket::render::box_prism;
+using picket::render::cylinder_prism;
 using picket::render::Prism;
 using picket::render::PrismShape;
 using picket::render::Rgb8;
@@ -27,36 +29,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kEps = 1e-12;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPassFraction = 0.99;  // the brief: 99 % of pixels must agree
-
-Prism make_box(double x, double y, double yaw, double hx, double hy, double z_min, double z_max,
-               Rgb8 color, std::uint16_t id) {
-  Prism p;
-  p.shape = PrismShape::kBox;
-  p.x_m = x;
-  p.y_m = y;
-  p.yaw_rad = yaw;
-  p.half_x_m = hx;
-  p.half_y_m = hy;
-  p.z_min_m = z_min;
-  p.z_max_m = z_max;
-  p.color = color;
-  p.object_id = id;
-  return p;
-}
-
-Prism make_cylinder(double x, double y, double r, double z_min, double z_max, Rgb8 color,
-                    std::uint16_t id) {
-  Prism p;
-  p.shape = PrismShape::kCylinder;
-  p.x_m = x;
-  p.y_m = y;
-  p.radius_m = r;
-  p.z_min_m = z_min;
-  p.z_max_m = z_max;
-  p.color = color;
-  p.object_id = id;
-  return p;
-}
 
 CameraModel make_camera(int w, int h) {
   CameraModel c;
@@ -224,16 +196,16 @@ RefFrame reference_render(const Scene& scene, const CameraModel& cam, const Came
 // a cluttered test world: yawed boxes, cylinders, a floating box and cylinder, low and tall bodies
 Scene cluttered_scene() {
   Scene s;
-  s.prisms.push_back(make_box(4.0, 0.5, 0.4, 0.5, 0.3, 0.0, 0.6, {200, 60, 60}, 1));
-  s.prisms.push_back(make_box(6.0, -1.5, -0.9, 0.8, 0.2, 0.0, 1.5, {60, 200, 60}, 2));
-  s.prisms.push_back(make_cylinder(3.0, -0.8, 0.3, 0.0, 0.9, {60, 60, 200}, 3));
-  s.prisms.push_back(make_box(2.5, 1.2, 0.0, 0.3, 0.3, 0.45, 0.8, {200, 200, 60}, 4));  // floating
-  s.prisms.push_back(make_cylinder(5.0, 1.8, 0.4, 0.5, 1.1, {60, 200, 200}, 5));        // floating
-  s.prisms.push_back(make_box(8.0, 0.0, 0.2, 0.4, 2.5, 0.0, 2.0, {150, 150, 150}, 6));  // back wall
-  s.prisms.push_back(make_box(1.5, -0.2, 1.1, 0.15, 0.15, 0.0, 0.15, {220, 120, 40}, 7));  // low
-  s.prisms.push_back(make_cylinder(0.0, 0.0, 0.2, 0.0, 0.1, {90, 40, 160}, 8));  // under the camera
-  s.prisms.push_back(make_box(12.0, 3.0, 0.0, 1.0, 1.0, 0.0, 3.0, {100, 50, 20}, 9));  // > 10 m
-  s.prisms.push_back(make_cylinder(7.8, -1.0, 0.5, 0.3, 2.4, {180, 90, 200}, 10));     // overlaps 6
+  s.prisms.push_back(box_prism(4.0, 0.5, 0.4, 0.5, 0.3, 0.0, 0.6, {200, 60, 60}, 1));
+  s.prisms.push_back(box_prism(6.0, -1.5, -0.9, 0.8, 0.2, 0.0, 1.5, {60, 200, 60}, 2));
+  s.prisms.push_back(cylinder_prism(3.0, -0.8, 0.3, 0.0, 0.9, {60, 60, 200}, 3));
+  s.prisms.push_back(box_prism(2.5, 1.2, 0.0, 0.3, 0.3, 0.45, 0.8, {200, 200, 60}, 4));  // floating
+  s.prisms.push_back(cylinder_prism(5.0, 1.8, 0.4, 0.5, 1.1, {60, 200, 200}, 5));        // floating
+  s.prisms.push_back(box_prism(8.0, 0.0, 0.2, 0.4, 2.5, 0.0, 2.0, {150, 150, 150}, 6));  // back wall
+  s.prisms.push_back(box_prism(1.5, -0.2, 1.1, 0.15, 0.15, 0.0, 0.15, {220, 120, 40}, 7));  // low
+  s.prisms.push_back(cylinder_prism(0.0, 0.0, 0.2, 0.0, 0.1, {90, 40, 160}, 8));  // under the camera
+  s.prisms.push_back(box_prism(12.0, 3.0, 0.0, 1.0, 1.0, 0.0, 3.0, {100, 50, 20}, 9));  // > 10 m
+  s.prisms.push_back(cylinder_prism(7.8, -1.0, 0.5, 0.3, 2.4, {180, 90, 200}, 10));     // overlaps 6
   return s;
 }
 
@@ -307,7 +279,7 @@ TEST_CASE("a box straight ahead is centred with the projected size", "[render]")
   const Rgb8 color{210, 30, 90};
   Scene scene;
   scene.light = flat_light();
-  scene.prisms.push_back(make_box(kDistance + 0.5 * kDepth, 0.0, 0.0, 0.5 * kDepth, 0.5 * kWidth,
+  scene.prisms.push_back(box_prism(kDistance + 0.5 * kDepth, 0.0, 0.0, 0.5 * kDepth, 0.5 * kWidth,
                                   0.0, kHeight, color, 7));
   const CameraModel cam = make_camera(160, 120);
   const CameraPose pose{0.0, 0.0, 0.32, 0.0};
@@ -350,7 +322,7 @@ TEST_CASE("an object on the camera's left is in the left half of the image", "[r
   for (const double side : {1.0, -1.0}) {
     constexpr double kAhead = 4.0, kLateral = 1.2;
     Scene scene;
-    scene.prisms.push_back(make_cylinder(pose.x_m + kAhead * c - side * kLateral * s,
+    scene.prisms.push_back(cylinder_prism(pose.x_m + kAhead * c - side * kLateral * s,
                                          pose.y_m + kAhead * s + side * kLateral * c, 0.3, 0.0, 1.0,
                                          {200, 200, 0}, 3));
     Frame f;
@@ -412,10 +384,10 @@ TEST_CASE("hidden objects have no pixels, visible ones as many as their colour",
   Scene scene;
   scene.light = flat_light();
   const Rgb8 unique{17, 233, 101};
-  scene.prisms.push_back(make_box(3.0, 0.0, 0.0, 0.2, 1.0, 0.0, 2.0, {120, 120, 120}, 1));
+  scene.prisms.push_back(box_prism(3.0, 0.0, 0.0, 0.2, 1.0, 0.0, 2.0, {120, 120, 120}, 1));
   scene.prisms.push_back(
-      make_box(6.0, 0.0, 0.3, 0.25, 0.25, 0.0, 0.5, {250, 10, 10}, 2));        // hidden
-  scene.prisms.push_back(make_cylinder(5.0, -2.0, 0.3, 0.0, 0.8, unique, 3));  // seen
+      box_prism(6.0, 0.0, 0.3, 0.25, 0.25, 0.0, 0.5, {250, 10, 10}, 2));        // hidden
+  scene.prisms.push_back(cylinder_prism(5.0, -2.0, 0.3, 0.0, 0.8, unique, 3));  // seen
   const CameraModel cam = make_camera(320, 240);
   Frame f;
   picket::render::render(scene, cam, {0.0, 0.0, 0.32, 0.0}, f);
@@ -436,7 +408,7 @@ TEST_CASE("depth reads 0 nearer than 0.4 m and farther than 10 m", "[render]") {
   for (const double distance : {0.3, 5.0, 12.0}) {
     Scene scene;
     scene.prisms.push_back(
-        make_box(distance + 1.0, 0.0, 0.0, 1.0, 0.3, 0.0, 1.0, {90, 90, 200}, 4));
+        box_prism(distance + 1.0, 0.0, 0.0, 1.0, 0.3, 0.0, 1.0, {90, 90, 200}, 4));
     Frame f;
     picket::render::render(scene, cam, pose, f);
     REQUIRE(count_id(f, 4) > 0);
@@ -494,8 +466,8 @@ TEST_CASE("a fixed view hashes to the same bits on every machine", "[render]") {
 TEST_CASE("skip_object_id hides the camera's own body", "[render]") {
   Scene scene;
   // the robot under its camera, and something behind where it stands
-  scene.prisms.push_back(make_box(0.0, 0.0, 0.0, 0.225, 0.19, 0.0, 0.24, {200, 40, 40}, 11));
-  scene.prisms.push_back(make_box(3.0, 0.0, 0.0, 0.3, 0.3, 0.0, 0.5, {40, 40, 200}, 12));
+  scene.prisms.push_back(box_prism(0.0, 0.0, 0.0, 0.225, 0.19, 0.0, 0.24, {200, 40, 40}, 11));
+  scene.prisms.push_back(box_prism(3.0, 0.0, 0.0, 0.3, 0.3, 0.0, 0.5, {40, 40, 200}, 12));
   const CameraModel cam = make_camera(160, 120);
   const CameraPose pose{-0.1, 0.0, 0.32, 0.0};  // behind the body centre: it sees its own top
   Frame with, without;

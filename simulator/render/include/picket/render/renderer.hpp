@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "picket/thesis/constants.hpp"
+
 namespace picket::render {
 
 // colour of a surface before lighting, 8-bit sRGB
@@ -36,6 +38,39 @@ struct Prism {
   std::uint16_t object_id{0};          // written to the id buffer; 0 is reserved for the floor / nothing
 };
 
+// A box prism centred at (`x_m`, `y_m`), turned by `yaw_rad`, `half_x_m` by `half_y_m`, from `z_min_m` up
+// to `z_max_m` (the one builder of scenes written in code: tests and benches).
+inline Prism box_prism(double x_m, double y_m, double yaw_rad, double half_x_m, double half_y_m, double z_min_m,
+                       double z_max_m, Rgb8 color, std::uint16_t object_id) {
+  Prism p;
+  p.shape = PrismShape::kBox;
+  p.x_m = x_m;
+  p.y_m = y_m;
+  p.yaw_rad = yaw_rad;
+  p.half_x_m = half_x_m;
+  p.half_y_m = half_y_m;
+  p.z_min_m = z_min_m;
+  p.z_max_m = z_max_m;
+  p.color = color;
+  p.object_id = object_id;
+  return p;
+}
+
+// A cylinder prism of `radius_m` centred at (`x_m`, `y_m`), from `z_min_m` up to `z_max_m`.
+inline Prism cylinder_prism(double x_m, double y_m, double radius_m, double z_min_m, double z_max_m, Rgb8 color,
+                            std::uint16_t object_id) {
+  Prism p;
+  p.shape = PrismShape::kCylinder;
+  p.x_m = x_m;
+  p.y_m = y_m;
+  p.radius_m = radius_m;
+  p.z_min_m = z_min_m;
+  p.z_max_m = z_max_m;
+  p.color = color;
+  p.object_id = object_id;
+  return p;
+}
+
 // light: ambient plus one directional light (unit vector pointing *towards* the light)
 struct Light {
   double ambient{0.45};             // ambient intensity
@@ -62,7 +97,7 @@ struct CameraModel {
   double hfov_deg{57.0};      // horizontal field of view
   double vfov_deg{43.0};      // vertical field of view
   double min_range_m{0.4};    // nearer depth reads 0
-  double max_range_m{10.0};   // farther depth reads 0
+  double max_range_m{thesis::kRangeFinderMax_m};  // farther depth reads 0 (the thesis's range finder)
   double fx() const;          // focal length along x, pixels
   double fy() const;          // focal length along y, pixels
   double cx() const;          // principal point x, pixels

@@ -32,7 +32,7 @@ struct WheelSpeeds {
 struct DiffDriveGeometry {
   double wheel_radius_m{scenario::kPioneerWheelRadius_m};  // wheel radius
   double track_m{scenario::kPioneerAxleTrack_m};           // distance between the wheels
-  double max_wheel_speed_rad_s{5.24};                      // wheel speed limit
+  double max_wheel_speed_rad_s{thesis::kMaxSpeed_rad_s};   // wheel speed limit (the thesis MAX_SPEED)
 };
 
 // gains of the steering controller
