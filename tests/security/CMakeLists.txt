@@ -30,7 +30,7 @@ add_dependencies(test_forged_frames picket-sim picket-robot)
 # picket up --secure end to end through the fleet CLI (scripts/picket)
 if(TARGET picket-monitor AND TARGET picket-probe)
   picket_add_test(NAME test_secure_cli SOURCES test_secure_cli.cpp
-    LIBS picket_test_support nlohmann_json::nlohmann_json LABELS security SERIAL)
+    LIBS picket_test_cli nlohmann_json::nlohmann_json LABELS security SERIAL)
   add_dependencies(test_secure_cli picket-sim picket-robot picket-monitor picket-probe picket-secure-probe)
 endif()
 

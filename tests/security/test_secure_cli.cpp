@@ -15,7 +15,7 @@
 #include <sstream>
 #include <thread>
 
-#include "process.hpp"
+#include "fleet_cli.hpp"
 
 using namespace picket::testing;
 using namespace std::chrono_literals;
@@ -26,39 +26,8 @@ namespace {
 const std::string kLoopbackConfig = std::string(PICKET_SOURCE_DIR) + "/idl/cyclonedds-loopback.xml";
 
 std::pair<int, std::string> run_cli(const std::string& runs_dir, std::vector<std::string> args) {
-  const std::string out = runs_dir + "/cli.out";
   // a secure fleet's handshakes are slow on a loaded machine: a functional test, not a timing one
-  std::vector<std::string> argv{"/usr/bin/env", "PICKET_RUNS_DIR=" + runs_dir,
-                                "PICKET_BUILD_DIR=" + std::string(PICKET_BINARY_DIR), "PICKET_HEALTH_TIMEOUT=120", "bash",
-                                std::string(PICKET_SOURCE_DIR) + "/scripts/picket"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  ChildProcess p(argv, out);
-  const auto st = p.wait(300s);
-  return {st.value_or(-1), read_file(out)};
-}
-
-json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return json::object();
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return json::object();
-  }
-}
-
-std::string current_run(const std::string& runs_dir) {
-  char buf[4096];
-  const ssize_t n = ::readlink((runs_dir + "/current").c_str(), buf, sizeof buf - 1);
-  REQUIRE(n > 0);
-  return std::string(buf, static_cast<std::size_t>(n));
-}
-
-bool alive(int pid) {
-  const std::string stat = read_file("/proc/" + std::to_string(pid) + "/stat");
-  if (stat.empty()) return false;
-  const char state = stat[stat.rfind(')') + 2];
-  return state != 'Z' && state != 'X';
+  return run_picket(runs_dir, args, 300s, {"PICKET_HEALTH_TIMEOUT=120"});
 }
 
 bool exists(const std::string& path) {

@@ -3,7 +3,7 @@ if(NOT TARGET picket-sim OR NOT TARGET picket-robot OR NOT TARGET picket-monitor
   return()
 endif()
 picket_add_test(NAME test_fleet_cli SOURCES test_fleet_cli.cpp ../sim/sim_harness.cpp
-  LIBS picket_wire picket_test_support nlohmann_json::nlohmann_json LABELS integration SERIAL)
+  LIBS picket_wire picket_test_cli nlohmann_json::nlohmann_json LABELS integration SERIAL)
 target_include_directories(test_fleet_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../sim)
 add_dependencies(test_fleet_cli picket-sim picket-robot picket-monitor picket-probe)
 # the command line's cases: every bad value, a fleet that cannot start, a tag in use, sim restart

@@ -12,6 +12,7 @@
 #include <set>
 #include <thread>
 
+#include "fleet_cli.hpp"
 #include "sim_harness.hpp"
 
 using namespace picket::testing;
@@ -21,39 +22,8 @@ using nlohmann::json;
 namespace {
 
 // runs `scripts/picket ARGS...` with runs under `runs_dir`; returns exit status and output
-std::pair<int, std::string> run_cli(const std::string& runs_dir, std::vector<std::string> args) {
-  const std::string out = runs_dir + "/cli.out";
-  std::vector<std::string> argv{"/usr/bin/env", "PICKET_RUNS_DIR=" + runs_dir,
-                                "PICKET_BUILD_DIR=" + std::string(PICKET_BINARY_DIR), "bash",
-                                std::string(PICKET_SOURCE_DIR) + "/scripts/picket"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  ChildProcess p(argv, out);
-  const auto st = p.wait(120s);
-  return {st.value_or(-1), read_file(out)};
-}
-
-json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return json::object();
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return json::object();  // being rewritten: try again
-  }
-}
-
-std::string current_run(const std::string& runs_dir) {
-  char buf[4096];
-  const ssize_t n = ::readlink((runs_dir + "/current").c_str(), buf, sizeof buf - 1);
-  REQUIRE(n > 0);
-  return std::string(buf, static_cast<std::size_t>(n));
-}
-
-bool alive(int pid) {
-  const std::string stat = read_file("/proc/" + std::to_string(pid) + "/stat");
-  if (stat.empty()) return false;
-  const char state = stat[stat.rfind(')') + 2];
-  return state != 'Z' && state != 'X';
+std::pair<int, std::string> run_cli(const std::string& runs_dir, const std::vector<std::string>& args) {
+  return run_picket(runs_dir, args);
 }
 
 // waits until `pred(status.json)` holds
@@ -91,7 +61,9 @@ TEST_CASE("picket up, add, kill -9, status and down do what they say", "[fleet][
   REQUIRE(wait_status(run, [](const json& st) {
     int online = 0;
     if (!st.contains("robots") || !st["robots"].is_object()) return false;
-    for (const auto& [id, r] : st["robots"].items()) online += r.is_object() && r.value("online", false) ? 1 : 0;
+    // compared as JSON, not read with value(): gcc 12 sees a null dereference inside json's get<bool>
+    // once read_json is out of line (tests/support)
+    for (const auto& [id, r] : st["robots"].items()) online += r.is_object() && r.contains("online") && r["online"] == true;
     return online == 4;
   }, 30s));
   // a second up in the same place is refused
