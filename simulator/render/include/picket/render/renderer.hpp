@@ -56,18 +56,13 @@ inline Prism box_prism(double x_m, double y_m, double yaw_rad, double half_x_m, 
   return p;
 }
 
-// A cylinder prism of `radius_m` centred at (`x_m`, `y_m`), from `z_min_m` up to `z_max_m`.
+// A cylinder prism of `radius_m` centred at (`x_m`, `y_m`), from `z_min_m` up to `z_max_m` (its half extents
+// are its bounding box's; the renderer reads them for boxes only).
 inline Prism cylinder_prism(double x_m, double y_m, double radius_m, double z_min_m, double z_max_m, Rgb8 color,
                             std::uint16_t object_id) {
-  Prism p;
+  Prism p = box_prism(x_m, y_m, 0.0, radius_m, radius_m, z_min_m, z_max_m, color, object_id);
   p.shape = PrismShape::kCylinder;
-  p.x_m = x_m;
-  p.y_m = y_m;
   p.radius_m = radius_m;
-  p.z_min_m = z_min_m;
-  p.z_max_m = z_max_m;
-  p.color = color;
-  p.object_id = object_id;
   return p;
 }
 
