@@ -37,6 +37,8 @@ Scenario crowded(int crowd) {
   return s;
 }
 
+constexpr double kStepBudget_s = 10.0;  // wall seconds all the steps may take
+
 struct Drive {
   std::vector<double> trace;  // x, y, yaw of robot 1 after every step
   bool hit_crate{false};
@@ -50,6 +52,8 @@ Drive drive_into_crate(World& world, int steps) {
   Drive d;
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < steps; ++i) {
+    // a return of the quadratic step (seconds each at 50k) fails in seconds, not hours
+    if (seconds_since(t0) > kStepBudget_s) break;
     world.step();
     const Pose2 p = *world.robot_pose(1);
     d.trace.insert(d.trace.end(), {p.x_m, p.y_m, p.yaw_rad});
@@ -79,7 +83,7 @@ TEST_CASE("50,000 static obstacles: built and stepped in linear time, physics as
   // measured 0.3 s to build and 0.5 s for the steps on a loaded 2-core box; before, the name check made the
   // build quadratic (26 s) and every step cleared 312 MB (about 10 s a step): the bounds catch a return
   CHECK(build_s < 10.0);
-  CHECK(crowded_run.step_wall_s < 10.0);
+  CHECK(crowded_run.step_wall_s < kStepBudget_s);
   CHECK(crowded_run.hit_crate);
   // the same contacts in the same order: bit for bit the same motion
   REQUIRE(crowded_run.trace.size() == reference.trace.size());
