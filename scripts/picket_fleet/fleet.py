@@ -6,7 +6,7 @@ import sys
 import time
 
 from . import netns
-from .health import log_size, sim_time_now, wait_body_released, wait_healthy
+from .health import last_frame, log_size, sim_time_now, wait_body_released, wait_healthy
 from .runs import (BIN, LIVE, UserError, binary, failure_reason, live_records, log_event, newest, save_procs,
                    start_process, state_of, stop)
 
@@ -156,10 +156,14 @@ def restart_sim(run, procs, reason):
     i = argv.index("--wait-truth-readers")
     argv[i + 1] = str(readers)
     ns, cfg = dds_config(run, procs, "sim", "sim")
+    before = last_frame(run)  # the old sim's newest frame the recorder has: later ones may still come
+    # the sim log is appended to: the old sim's refusals are not the new one's
+    sim_off = log_size(old["log"]) if old is not None else 0
     rec = start_process(run, procs, "sim", argv, "sim", None, ns, cfg)
     ids = live_robot_ids(procs)
     watched = [rec] + [r for r in live_records(procs) if r["kind"] == "robot"]
-    why = wait_healthy(run, rec, watched, ids, HEALTH_TIMEOUT_S)
+    why = wait_healthy(run, rec, watched, ids, HEALTH_TIMEOUT_S, sim_log_offset=sim_off,
+                       new_sim_after=before.get("frame", -1) if before else -1)
     return rec, ids, why
 
 

@@ -124,11 +124,34 @@ def log_size(path):
         return 0
 
 
-def wait_healthy(run, sim_rec, watched, robot_ids, timeout_s, sim_log_offset=0):
+class NewSimFrames:
+    """after a sim restart, passes only the new sim's frames: the truth recorder trails the sim under load,
+    so frames of the old sim can still arrive after the new one started (a health wait once said a
+    restarted fleet was healthy on them while the new sim had published nothing). The sim numbers its
+    frames from 0 and the old one's only grow, so the new sim begins at the first frame whose number is
+    not above the one before it (or the newest in the record when the wait began)."""
+
+    def __init__(self, last_frame_no):
+        self.last = last_frame_no  # None: no earlier sim in the record, every frame is the new one's
+        self.reset = last_frame_no is None
+
+    def keep(self, fr):
+        n = fr.get("frame")
+        if not self.reset and n is not None and self.last is not None and n <= self.last:
+            self.reset = True
+        if n is not None:
+            self.last = n
+        return self.reset
+
+
+def wait_healthy(run, sim_rec, watched, robot_ids, timeout_s, sim_log_offset=0, new_sim_after=None):
     """Waits until the sim steps (two frames, later sim time) and every robot in robot_ids is online and
     answers frames (its count grows between two frames read during the wait); `watched` are the records
-    that must stay alive. Returns None when healthy, else the reason (from the failing process's log)."""
+    that must stay alive. new_sim_after: after a sim restart, the newest frame number of the old sim (the
+    record's newest before it started; -1 for none), so only the new sim's frames count (NewSimFrames).
+    Returns None when healthy, else the reason (from the failing process's log)."""
     tail = TruthTail(run)
+    fresh = NewSimFrames(new_sim_after if new_sim_after is None or new_sim_after >= 0 else None)
     deadline = time.time() + timeout_s
     first_t = None
     stepping = False
@@ -146,6 +169,8 @@ def wait_healthy(run, sim_rec, watched, robot_ids, timeout_s, sim_log_offset=0):
             if rid in robot_ids:
                 return f"the simulator refused robot {rid}: {why}"
         for fr in tail.frames():
+            if not fresh.keep(fr):
+                continue
             if first_t is None or fr["t"] < first_t:  # a restarted sim's clock starts again
                 first_t = fr["t"]
             elif fr["t"] > first_t:

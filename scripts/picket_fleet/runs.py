@@ -110,11 +110,14 @@ def start_process(run, procs, name, argv, kind, robot_id=None, netns=None, dds_c
                          env=fleet_env(procs["meta"], dds_config), start_new_session=True, cwd=run)
     log.close()
     bin_name = os.path.basename(argv[0])
-    if netns:
-        # `ip netns exec` execs the program in place: wait until the pid is the program itself
-        deadline = time.time() + 5.0
-        while time.time() < deadline and proc_state(p.pid, bin_name) == "dead" and p.poll() is None:
-            time.sleep(0.01)
+    # wait until the pid is the program itself: `ip netns exec` execs it in place, and even a direct start
+    # is not there yet when Popen returns: the kernel closes Popen's exec-error pipe (close-on-exec) before
+    # it sets up the new program's arguments, so /proc/PID/cmdline reads empty for a moment and
+    # proc_state says "dead" (on a loaded machine a health wait then reported a sim that had just
+    # started as "exited"). p.poll() tells a program that really exited at once.
+    deadline = time.time() + 5.0
+    while time.time() < deadline and proc_state(p.pid, bin_name) == "dead" and p.poll() is None:
+        time.sleep(0.01)
     rec = {"name": name, "kind": kind, "id": robot_id, "pid": p.pid, "binary": bin_name, "argv": argv,
            "log": log_path, "netns": netns, "dds_config": dds_config, "started": time.time()}
     procs["processes"].append(rec)

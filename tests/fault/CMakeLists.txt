@@ -2,7 +2,7 @@
 # fault; needs root: where the kernel refuses a namespace a test exits 77 and ctest reports it skipped,
 # naming what was refused). Every fault test removes its namespaces and processes whatever happens.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-foreach(t test_invariants test_checks)
+foreach(t test_invariants test_checks test_health)
   add_test(NAME fault_${t} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py)
   set_tests_properties(fault_${t} PROPERTIES LABELS unit TIMEOUT 60)
 endforeach()
