@@ -2,6 +2,7 @@
 # monitor's replay and by an MCAP reader we did not write (integration)
 picket_add_test(NAME test_mcap SOURCES test_mcap.cpp LIBS picket_mcap picket_test_support)
 picket_add_test(NAME test_cdr_decode SOURCES test_cdr_decode.cpp LIBS picket_record_catalog)
+picket_add_test(NAME test_ros2_topics SOURCES test_ros2_topics.cpp LIBS picket_record_ros2)
 
 if(NOT TARGET picket-sim OR NOT TARGET picket-robot OR NOT TARGET picket-monitor OR NOT TARGET picket-record)
   return()

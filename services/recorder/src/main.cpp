@@ -32,6 +32,9 @@ int main(int argc, char** argv) {
   app.add_option("--rgbd-every", options.rgbd_every, "record every n-th camera frame of each robot (1: all)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  app.add_flag("--ros2", options.ros2,
+               "also write ROS-typed channels (sensor_msgs/Image, Range, nav_msgs/Odometry, /tf; ros2msg schemas, "
+               "XCDR1) converted from the picket samples recorded");
   app.add_option("--meta", meta, "key=value[,key=value...] for the file's picket_run metadata record");
   try {
     app.parse(argc, argv);

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "picket/wire/error.hpp"
+#include "ros2_topics.hpp"
 
 namespace picket::recorder {
 namespace {
@@ -51,6 +52,7 @@ struct Recorder::Stream {
   std::uint32_t sequence{0};
   std::uint64_t taken{0};
   bool is_rgbd{false};
+  bool to_ros2{false};  // --ros2 and a type with ROS-typed counterparts
 };
 
 Recorder::Recorder(RecorderOptions options, wire::ShutdownSignal& shutdown)
@@ -89,6 +91,7 @@ void Recorder::add_stream(const TopicSpec& spec) {
   auto s = std::make_unique<Stream>();
   s->spec = spec;
   s->is_rgbd = spec.type->name == "picket::msg::RgbdFrame";
+  s->to_ros2 = options_.ros2 && converts_to_ros2(spec.type->name);
   const std::string type_name(spec.type->name);
   if (auto it = schema_ids_.find(type_name); it != schema_ids_.end()) {
     s->schema_id = it->second;
@@ -210,10 +213,57 @@ std::size_t Recorder::drain(Stream& s) {
     }
     ++count.messages;
     count.bytes += bytes.size();
+    if (s.to_ros2) {
+      try {
+        write_ros2(s, si.publication_handle, now, publish, bytes);
+      } catch (...) {
+        ddsi_serdata_to_ser_unref(held, &ref);
+        for (dds_return_t k = i; k < n; ++k) ddsi_serdata_unref(sd[static_cast<std::size_t>(k)]);
+        throw;
+      }
+    }
     ddsi_serdata_to_ser_unref(held, &ref);
     ddsi_serdata_unref(d);
   }
   return static_cast<std::size_t>(n);
+}
+
+void Recorder::write_ros2(const Stream& s, dds_instance_handle_t writer, std::uint64_t log_ns,
+                          std::uint64_t publish_ns, std::span<const std::uint8_t> cdr) {
+  static const scenario::SonarSettings kSonar{};  // the bridge's too: the recorder reads no scenario
+  const Ros2Conversion conv = to_ros2(s.spec.type->name, cdr, kSonar);
+  if (!conv.error.empty()) {
+    if (++ros2_refused_ == 1 || ros2_refused_ % 1000 == 0) {
+      spdlog::warn("{} samples recorded but not converted to ROS 2 types (newest on {}: {})", ros2_refused_,
+                   s.spec.topic, conv.error);
+    }
+    return;
+  }
+  for (const Ros2Message& m : conv.messages) {
+    auto ch = ros2_channels_.find({m.topic, writer});
+    if (ch == ros2_channels_.end()) {
+      const std::string type_name(m.type->name);
+      std::uint16_t schema = 0;
+      if (auto it = schema_ids_.find(type_name); it != schema_ids_.end()) {
+        schema = it->second;
+      } else {
+        schema = writer_.add_schema(type_name, std::string(m.type->schema_encoding), std::string(m.type->schema));
+        schema_ids_[type_name] = schema;
+      }
+      // the picket channel it comes from: same topic, same writer
+      std::map<std::string, std::string> meta{{"converted_from", s.spec.topic}};
+      if (auto src = s.channels.find(writer); src != s.channels.end()) {
+        meta["converted_from_channel"] = std::to_string(src->second);
+      }
+      ch = ros2_channels_.emplace(std::make_pair(m.topic, writer), writer_.add_channel(schema, m.topic, "cdr", meta))
+               .first;
+      counts_[m.topic.substr(1)].type = type_name;
+    }
+    writer_.write(ch->second, ros2_sequence_[m.topic]++, log_ns, publish_ns, m.cdr);
+    TopicCount& c = counts_[m.topic.substr(1)];
+    ++c.messages;
+    c.bytes += m.cdr.size();
+  }
 }
 
 void Recorder::progress() {
@@ -260,6 +310,7 @@ void Recorder::finish() {
   }
   writer_.close();
   progress();
+  if (ros2_refused_ > 0) spdlog::warn("{} samples recorded but not converted to ROS 2 types", ros2_refused_);
   if (invalid_ > 0) spdlog::info("{} dispose/unregister notices carried no data and were not recorded", invalid_);
   for (const auto& [topic, c] : counts_) {
     if (c.skipped > 0) spdlog::info("{}: {} camera frames left out (--rgbd-every {})", topic, c.skipped, options_.rgbd_every);

@@ -12,6 +12,8 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <span>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,7 @@ struct RecorderOptions {
   int rgbd_every{1};                      // record every n-th camera frame per robot (1: all)
   double progress_s{5.0};
   std::map<std::string, std::string> run_metadata;  // the MCAP Metadata record "picket_run"
+  bool ros2{false};  // also the ROS-typed channels, converted from what is recorded (ros2_topics.hpp)
 };
 
 // per topic, what was recorded (for the progress line and rosbag2's metadata.yaml)
@@ -61,6 +64,8 @@ class Recorder {
   void add_stream(const TopicSpec& spec);
   void add_robot(std::uint32_t id);
   std::size_t drain(Stream& s);
+  void write_ros2(const Stream& s, dds_instance_handle_t writer, std::uint64_t log_ns, std::uint64_t publish_ns,
+                  std::span<const std::uint8_t> cdr);
   void learn_robots();
   void discover_topics();
   void progress();
@@ -78,6 +83,10 @@ class Recorder {
   std::set<std::string> topics_;              // topics read
   std::uint64_t foreign_topics_{0};           // writers on a picket-shaped topic with another type, or past the cap
   std::map<std::string, TopicCount> counts_;
+  // ROS-typed channels: one per (ROS topic, picket writer it was converted from), sequence per ROS topic
+  std::map<std::pair<std::string, dds_instance_handle_t>, std::uint16_t> ros2_channels_;
+  std::map<std::string, std::uint32_t> ros2_sequence_;
+  std::uint64_t ros2_refused_{0};  // picket samples that did not convert (malformed): recorded, not converted
   std::uint64_t invalid_{0};  // dispose/unregister notices (no data): not recorded
   std::chrono::steady_clock::time_point started_;
   std::chrono::steady_clock::time_point last_flush_;
