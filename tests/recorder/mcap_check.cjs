@@ -2,7 +2,13 @@
 // every chunk decompressed by fzstd, CRCs validated) and its indexed reader (summary, chunk indexes,
 // message indexes), and decodes every message's CDR against its channel's embedded omgidl schema with
 // @foxglove/omgidl-parser + @foxglove/omgidl-serialization (what Foxglove uses).
-// Usage: node mcap_check.cjs [--no-decode] NODE_MODULES_DIR FILE.mcap. Prints one JSON object; exit 0 only when every
+// ROS-typed channels (schema encoding ros2msg): no ros2msg parser is vendored (@foxglove/rosmsg and
+// @foxglove/rosmsg2-serialization are not in tests/third_party/npm), so with --ros2-idl FILE their CDR is
+// decoded by the same omgidl decoder against the ROS 2 types' IDL (idl/ros2, concatenated without the
+// preprocessor lines), by the DDS name ROS puts on the wire (sensor_msgs/msg/Image ->
+// sensor_msgs::msg::dds_::Image_); the ros2msg text itself is checked by our own tests only. Without
+// --ros2-idl a ros2msg channel is a failure.
+// Usage: node mcap_check.cjs [--no-decode] [--ros2-idl FILE] NODE_MODULES_DIR FILE.mcap. Prints one JSON object; exit 0 only when every
 // message was read both ways and decoded. Any failure to load a module is a failure (exit 2), not a skip.
 "use strict";
 const path = require("path");
@@ -15,7 +21,14 @@ function fail(code, msg) {
 
 const args = process.argv.slice(2);
 const noDecode = args.includes("--no-decode");  // container only (payloads that are not CDR)
-const [modules, file] = args.filter((a) => a !== "--no-decode");
+let ros2Idl = null;
+const rest = [];
+for (let i = 0; i < args.length; ++i) {
+  if (args[i] === "--no-decode") continue;
+  if (args[i] === "--ros2-idl") { ros2Idl = args[++i]; continue; }
+  rest.push(args[i]);
+}
+const [modules, file] = rest;
 if (!modules || !file) fail(2, "usage: node mcap_check.cjs NODE_MODULES_DIR FILE.mcap");
 let mcap, fzstd, omgidlParser, omgidlSer;
 try {
@@ -44,6 +57,8 @@ async function main() {
   let footer = false;
   let dataEnd = null;
   let decoded = 0;
+  let decodedRos2 = 0;
+  let ros2Defs = null;
   let rec;
   while ((rec = stream.nextRecord()) !== undefined) {
     switch (rec.type) {
@@ -63,11 +78,19 @@ async function main() {
         if (!dec) {
           const schema = schemas.get(ch.schemaId);
           if (!schema) throw new Error(`channel ${ch.topic} has no schema`);
-          if (schema.encoding !== "omgidl" || ch.messageEncoding !== "cdr") {
+          if (schema.encoding === "ros2msg" && ch.messageEncoding === "cdr") {
+            if (ros2Idl === null) throw new Error(`channel ${ch.topic}: ros2msg schema and no --ros2-idl (no ros2msg parser vendored)`);
+            if (ros2Defs === null) ros2Defs = omgidlParser.parseIDL(fs.readFileSync(ros2Idl, "utf8"));
+            const parts = schema.name.split("/");
+            if (parts.length !== 3 || parts[1] !== "msg") throw new Error(`channel ${ch.topic}: schema name ${schema.name} is not pkg/msg/Type`);
+            dec = new omgidlSer.MessageReader(`${parts[0]}::msg::dds_::${parts[2]}_`, ros2Defs);
+            dec.ros2 = true;
+          } else if (schema.encoding !== "omgidl" || ch.messageEncoding !== "cdr") {
             throw new Error(`channel ${ch.topic}: schema ${schema.encoding} / messages ${ch.messageEncoding}, expected omgidl / cdr`);
+          } else {
+            const defs = omgidlParser.parseIDL(new TextDecoder().decode(schema.data));
+            dec = new omgidlSer.MessageReader(schema.name, defs);
           }
-          const defs = omgidlParser.parseIDL(new TextDecoder().decode(schema.data));
-          dec = new omgidlSer.MessageReader(schema.name, defs);
           decoders.set(ch.id, dec);
         }
         const msg = dec.readMessage(rec.data);
@@ -77,6 +100,7 @@ async function main() {
         if (t.sample === null) {
           // a few scalar fields of the first message, for the test to compare with what was sent
           t.sample = {};
+          if (msg.header && msg.header.frame_id !== undefined) t.sample["header.frame_id"] = msg.header.frame_id;
           for (const [k, v] of Object.entries(msg)) {
             if (typeof v === "number" || typeof v === "string" || typeof v === "boolean") t.sample[k] = v;
             else if (typeof v === "bigint") t.sample[k] = Number(v);
@@ -84,6 +108,7 @@ async function main() {
           }
         }
         decoded += 1;
+        if (dec.ros2) decodedRos2 += 1;
         streamed += 1;
         break;
       }
@@ -112,6 +137,7 @@ async function main() {
     messages: streamed,
     messages_indexed: viaIndex,
     decoded,
+    decoded_ros2_by_idl: decodedRos2,
     statistics_messages: stats ? Number(stats.messageCount) : null,
     chunks: indexed.chunkIndexes.length,
     channels: channels.size,

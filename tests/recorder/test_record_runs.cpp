@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "picket/recorder/mcap_reader.hpp"
@@ -48,13 +49,27 @@ int shell(const std::string& cmd, const std::string& log) {
 
 // what the upstream reader said about `file` (mcap_check.cjs's JSON); fails the test when the reader
 // cannot be installed or loaded: never a skip
-json upstream_check(const std::string& dir, const std::string& file) {
+json upstream_check(const std::string& dir, const std::string& file, bool ros2 = false) {
   const std::string src = PICKET_SOURCE_DIR;
   const std::string mods = dir + "/npm";
   INFO(read_file(dir + "/npm-install.log"));
   REQUIRE(shell("'" + src + "/tests/third_party/npm/install_offline.sh' '" + mods + "'", dir + "/npm-install.log") == 0);
   const std::string out = dir + "/upstream.json";
-  const int st = shell("node '" + src + "/tests/recorder/mcap_check.cjs' '" + mods + "/node_modules' '" + file + "' > '" +
+  std::string ros2_idl;
+  if (ros2) {
+    // the ROS 2 types' IDL in dependency order, without the preprocessor lines (the omgidl parser has none)
+    ros2_idl = dir + "/ros2.idl";
+    std::ofstream idl(ros2_idl);
+    for (const char* f : {"builtin_interfaces", "std_msgs", "geometry_msgs", "sensor_msgs", "nav_msgs", "tf2_msgs"}) {
+      std::istringstream in(read_file(src + "/idl/ros2/" + f + ".idl"));
+      for (std::string line; std::getline(in, line);) {
+        if (!line.starts_with("#")) idl << line << "\n";
+      }
+    }
+    REQUIRE(idl.good());
+    ros2_idl = "--ros2-idl '" + ros2_idl + "' ";
+  }
+  const int st = shell("node '" + src + "/tests/recorder/mcap_check.cjs' " + ros2_idl + "'" + mods + "/node_modules' '" + file + "' > '" +
                            out + "'",
                        dir + "/upstream.log");
   INFO("node: " << read_file(dir + "/upstream.log") << read_file(out));
@@ -73,8 +88,9 @@ TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream M
                                 "--wait-truth-readers", "2", "--lockstep-timeout", "30"});
   const std::string dir = sim.dir();
   const std::string mcap = dir + "/run.mcap";
-  ChildProcess recorder({bin_path("picket-record"), "--out", mcap, "--robots", "1,2", "--meta", "scenario=record_test"},
-                        dir + "/record.log");
+  ChildProcess recorder(
+      {bin_path("picket-record"), "--out", mcap, "--robots", "1,2", "--ros2", "--meta", "scenario=record_test"},
+      dir + "/record.log");
   ChildProcess monitor({bin_path("picket-monitor"), "--scenario", dir + "/scenario.yaml", "--out", dir + "/live",
                         "--no-plots", "--idle-timeout", "60"},
                        dir + "/monitor.log");
@@ -123,9 +139,25 @@ TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream M
   }
   for (const auto& [id, c] : r.channels) {
     CHECK(c.message_encoding == "cdr");
+    if (c.topic.starts_with("/")) {  // --ros2: converted from a picket channel
+      CHECK(r.schemas.at(c.schema_id).encoding == "ros2msg");
+      CHECK(c.metadata.contains("converted_from"));
+      continue;
+    }
     CHECK(r.schemas.at(c.schema_id).encoding == "omgidl");
     CHECK(c.metadata.at("dds_writer_guid").size() == 32);
   }
+  // the ROS-typed channels: one message per picket sample they come from (one Range per transducer)
+  for (int id : {1, 2}) {
+    const std::string n = std::to_string(id);
+    CHECK(per_topic["/robot_" + n + "/camera/image_raw"] == per_topic["robot/" + n + "/rgbd"]);
+    CHECK(per_topic["/robot_" + n + "/odom"] == per_topic["sim/truth"]);
+    for (int k = 0; k < 8; ++k) {
+      CHECK(per_topic["/robot_" + n + "/sonar/so" + std::to_string(k)] == per_topic["robot/" + n + "/sonar"]);
+    }
+  }
+  CHECK(per_topic["/tf"] == per_topic["sim/truth"]);
+  CHECK(yaml.find("name: /robot_1/camera/image_raw\n        type: sensor_msgs/msg/Image") != std::string::npos);
 
   // the replay: the same numbers as the live monitor
   ChildProcess replay({bin_path("picket-monitor"), "--scenario", dir + "/scenario.yaml", "--out", dir + "/replay",
@@ -150,7 +182,7 @@ TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream M
   CHECK(per_topic["robot/1/rgbd"] == per_topic["sim/truth"]);
 
   // code we did not write: every message read (stream and index) and decoded by its embedded schema
-  const json up = upstream_check(dir, mcap);
+  const json up = upstream_check(dir, mcap, true);
   CHECK(up["ok"] == true);
   CHECK(up["messages"] == r.messages);
   CHECK(up["messages_indexed"] == r.messages);
@@ -159,6 +191,15 @@ TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream M
   // what the decoder read is what the sim sent: the first truth frame is frame 0 of scenario record_test
   CHECK(up["topics"]["sim/truth"]["sample"]["scenario"] == "record_test");
   CHECK(up["topics"]["robot/1/rgbd"]["sample"]["color.length"].get<int>() > 0);
+  // the ROS-typed messages' CDR decoded by the omgidl decoder against the ROS 2 IDL (no ros2msg parser
+  // is vendored: the ros2msg text is checked by test_ros2_topics only)
+  CHECK(up["decoded_ros2_by_idl"].get<std::uint64_t>() > 0);
+  CHECK(up["topics"]["/robot_1/camera/image_raw"]["sample"]["encoding"] == "rgb8");
+  CHECK(up["topics"]["/robot_1/camera/image_raw"]["sample"]["header.frame_id"] == "robot_1/camera_optical_frame");
+  CHECK(up["topics"]["/robot_1/camera/image_raw"]["sample"]["data.length"] ==
+        up["topics"]["robot/1/rgbd"]["sample"]["color.length"]);
+  CHECK(up["topics"]["/robot_2/odom"]["sample"]["child_frame_id"] == "robot_2/base_link");
+  CHECK(up["topics"]["/tf"]["sample"]["transforms.length"].get<int>() >= 3);  // 2 robots and blue
 }
 
 TEST_CASE("a recorder whose disk fills up stops with the reason and leaves a readable file", "[record][integration]") {
