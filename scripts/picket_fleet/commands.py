@@ -212,7 +212,9 @@ def cmd_up(args, quiet=False):
             save_procs(run, procs)
         sim = fleet.start_sim(run, procs)
         recorder = fleet.start_recorder(run, procs)
-        recording = [fleet.start_mcap_recorder(run, procs)] if getattr(args, "record", False) else []
+        # a fleet bridged to ROS 2 records the ROS-typed channels too
+        recording = ([fleet.start_mcap_recorder(run, procs, ros2=ros2 is not None)]
+                     if getattr(args, "record", False) else [])
         monitor = fleet.start_monitor(run, procs)
         robots = [fleet.start_robot(run, procs, i) for i in ids]
         bridge = [fleet.start_ros2_bridge(run, procs, ros2)] if ros2 is not None else []
@@ -549,7 +551,7 @@ def cmd_record(args):
     live = [p for p in live_records(procs) if p["kind"] == "mcap"]
     if live:
         raise UserError(f"the fleet is already being recorded to {live[0]['argv'][2]}", 1)
-    rec = fleet.start_mcap_recorder(run, procs)
+    rec = fleet.start_mcap_recorder(run, procs, ros2=args.ros2)
     path = rec["argv"][2]
     # done only once the recorder runs and its file has the MCAP header on disk
     deadline = time.time() + 10.0
@@ -670,7 +672,8 @@ def main(argv):
     p.add_argument("-n", "--lines", type=int, default=40)
     p = sub.add_parser("down", help="stop everything the fleet started (waits for the monitor's report)")
     p.add_argument("--force", action="store_true", help="kill the monitor if its report takes over 10 s")
-    sub.add_parser("record", help="record the running fleet to runs/<run>/run.mcap (picket-record)")
+    p = sub.add_parser("record", help="record the running fleet to runs/<run>/run.mcap (picket-record)")
+    p.add_argument("--ros2", action="store_true", help="also ROS-typed channels (sensor_msgs, nav_msgs, tf)")
     p = sub.add_parser("sim", help="the fleet's simulator: 'picket sim restart'")
     p.add_argument("action", choices=["restart"])
     p = sub.add_parser("demo", help="the thesis scenario, 4 robots, 2 intruders, a report")

@@ -84,9 +84,10 @@ def start_recorder(run, procs):
                                                    os.path.join(run, "truth.jsonl")], "recorder", None, ns, cfg)
 
 
-def start_mcap_recorder(run, procs):
+def start_mcap_recorder(run, procs, ros2=False):
     """picket-record: every picket topic into runs/<run>/run.mcap (docs/RECORDING.md); the next free name
-    (run-2.mcap, ...) when a recording is there already. Runs with the truth recorder's DDS identity."""
+    (run-2.mcap, ...) when a recording is there already. Runs with the truth recorder's DDS identity.
+    ros2: also the ROS-typed channels (images, ranges, odometry, tf; picket-record --ros2)"""
     meta = procs["meta"]
     n = 1
     name = "run.mcap"
@@ -96,6 +97,8 @@ def start_mcap_recorder(run, procs):
     ns, cfg = dds_config(run, procs, "recorder", "sim")
     argv = [binary("picket-record"), "--out", os.path.join(run, name), "--robots", ",".join(map(str, meta["robots"])),
             "--meta", f"scenario={meta['scenario_name']},clock={meta['clock']},policy={meta['policy']}"]
+    if ros2:
+        argv.append("--ros2")
     return start_process(run, procs, "mcap" if n == 1 else f"mcap-{n}", argv, "mcap", None, ns, cfg)
 
 
