@@ -32,3 +32,9 @@ picket_add_flags(picket_record_ros2)
 add_executable(picket-record src/main.cpp src/recorder.cpp)
 target_link_libraries(picket-record PRIVATE picket_record_catalog picket_record_ros2 picket_mcap picket_wire CLI11::CLI11 spdlog::spdlog)
 picket_add_flags(picket-record)
+# gcc 12 at -O3 flags vector<uint8_t>::insert of a byte span inside libstdc++ (memmove "into a region of
+# size 0": GCC bug 106199, a false positive); Release builds with -Werror, so off for this file on gcc 12
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set_source_files_properties(mcap/src/mcap_writer.cpp PROPERTIES COMPILE_OPTIONS
+                              "-Wno-stringop-overflow;-Wno-stringop-overread;-Wno-array-bounds")
+endif()

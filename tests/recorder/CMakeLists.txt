@@ -12,3 +12,8 @@ picket_add_test(NAME test_record_runs SOURCES test_record_runs.cpp ../integratio
   LIBS picket_mcap picket_wire picket_test_support nlohmann_json::nlohmann_json LABELS integration SERIAL)
 target_include_directories(test_record_runs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../integration/sim)
 add_dependencies(test_record_runs picket-sim picket-robot picket-monitor picket-record)
+# gcc 12 at -O3: the same libstdc++ vector::insert false positive as services/recorder (GCC bug 106199)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set_source_files_properties(test_cdr_decode.cpp PROPERTIES COMPILE_OPTIONS
+                              "-Wno-stringop-overflow;-Wno-stringop-overread;-Wno-array-bounds")
+endif()

@@ -16,6 +16,10 @@ void AnswerLedger::on_published(std::uint64_t frame, std::int64_t sent_ns) {
 }
 
 bool AnswerLedger::on_answer(std::uint64_t frame, std::int64_t written_ns) {
+  if (frames_published_ == 0 || frame > newest_published_) {
+    ++answers_unpublished_;
+    return false;
+  }
   if (answered_any_ && frame <= last_answered_) return false;
   last_answered_ = frame;
   answered_any_ = true;

@@ -241,6 +241,27 @@ TEST_CASE("the answer ledger counts newer answers once and measures their latenc
   CHECK(l.frames_late() == 1);
 }
 
+TEST_CASE("an answer to a frame the sim never sent the robot does not count, and hides no real answer",
+          "[server]") {
+  // a restarted sim: the robot's failsafe zero names frame 1191 of the old sim and reaches the new one
+  AnswerLedger l;
+  CHECK_FALSE(l.on_answer(1191, 1));  // nothing published yet
+  l.on_published(0, 10);
+  l.on_published(1, 20);
+  CHECK_FALSE(l.on_answer(1191, 30));  // beyond the newest frame published
+  CHECK(l.answers_unpublished() == 2);
+  CHECK(l.frames_answered() == 0);
+  // the robot's real answers count at once (before: every one looked older than 1191 until frame 1192)
+  CHECK(l.on_answer(1, 40));
+  for (std::uint64_t f = 2; f <= 5; ++f) {
+    l.on_published(f, static_cast<std::int64_t>(f) * 10);
+    CHECK(l.on_answer(f, static_cast<std::int64_t>(f) * 10 + 5));
+  }
+  CHECK(l.frames_answered() == 5);
+  CHECK(l.last_answered_frame() == 5);
+  CHECK_FALSE(l.awaiting());
+}
+
 TEST_CASE("the lockstep barrier waits for robots whose newest frame is unanswered, up to its timeout", "[server]") {
   AnswerLedger answered, silent, unsent;
   answered.on_published(3, 0);

@@ -20,7 +20,11 @@ class AnswerLedger {
   // Frame `frame` was sent at `sent_ns` (read before the write).
   void on_published(std::uint64_t frame, std::int64_t sent_ns);
   // An answer to `frame`, written at `written_ns`; it counts (true) when it answers a newer frame than
-  // any answer before, and then sets the latency if that frame's send time is still remembered.
+  // any answer before, and then sets the latency if that frame's send time is still remembered. An
+  // answer to a frame this sim never sent this robot (beyond the newest it published: the robot's last
+  // word to a simulator before a restart, its failsafe zero naming an old frame) does not count: taken
+  // as the newest answer it made every real answer look old until the new sim's frames passed it (a
+  // robot "silent" for 75 s after a sim restart).
   bool on_answer(std::uint64_t frame, std::int64_t written_ns);
   // The newest frame was stepped without its answer (lockstep timeout).
   void on_late() { ++frames_late_; }
@@ -30,6 +34,8 @@ class AnswerLedger {
   std::uint64_t frames_published() const { return frames_published_; }
   std::uint64_t frames_answered() const { return frames_answered_; }
   std::uint64_t frames_late() const { return frames_late_; }
+  // answers to frames this sim never sent the robot (not counted)
+  std::uint64_t answers_unpublished() const { return answers_unpublished_; }
   std::uint64_t last_answered_frame() const { return last_answered_; }
   bool answered_any() const { return answered_any_; }
   // Sensor publish to the command's write of the newest answer, ms; NaN before any.
@@ -42,6 +48,7 @@ class AnswerLedger {
   std::uint64_t newest_published_{0};
   std::uint64_t frames_answered_{0};
   std::uint64_t frames_late_{0};
+  std::uint64_t answers_unpublished_{0};
   std::uint64_t last_answered_{0};
   bool answered_any_{false};
   float last_latency_ms_{std::numeric_limits<float>::quiet_NaN()};
