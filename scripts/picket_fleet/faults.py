@@ -220,10 +220,10 @@ def write_sensor_faults(run, procs, state):
         except OSError:
             pass
         if state_of(sim) not in LIVE:
-            raise UserError(f"the simulator exited: {failure_reason(sim['log'])}", 1)
+            raise UserError(f"the simulator exited: {failure_reason(sim)}", 1)
         time.sleep(0.1)
     raise UserError(f"the simulator did not apply the sensor faults within {SENSOR_APPLY_S:g} s "
-                    f"(its log: {failure_reason(sim['log'])})", 1)
+                    f"(its log: {failure_reason(sim)})", 1)
 
 
 def sensor_fault(run, procs, kind, value, robots, all_robots):
@@ -372,7 +372,8 @@ def heal_all(run, procs):
     disk = heal_disk(run)  # first: nothing (not even this heal's log) can be written on a full disk
     if disk:
         done.append(f"disk space freed ({disk['freed_bytes']} bytes, full for {disk['full_s']:.1f} s)")
-    heal_network(run, procs)
+    if heal_network(run, procs) is not None:
+        done.insert(0, "every network fault removed")
     for rec in live_records(procs):
         if state_of(rec) == "stopped":
             send(rec, signal.SIGCONT)
@@ -486,5 +487,6 @@ def cmd_fault(args):
             print(f"picket fault {rec['id']}: disk space freed after {heal['full_s']:.1f} s")
     elif args.fault == "heal":
         done = heal_all(run, procs)
-        print("picket fault heal: every network fault removed" + (f"; {'; '.join(done)}" if done else ""))
+        net = "" if procs["meta"].get("net") else " (no network faults: the fleet runs without --netns)"
+        print("picket fault heal: " + ("; ".join(done) if done else "nothing to heal") + net)
     return 0

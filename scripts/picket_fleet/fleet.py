@@ -127,7 +127,7 @@ def wait_ros2_bridging(rec, ids, timeout_s):
     deadline = time.time() + timeout_s
     while time.time() < deadline:
         if state_of(rec) not in LIVE:
-            return f"the ROS 2 bridge exited: {failure_reason(rec['log'])}"
+            return f"the ROS 2 bridge exited: {failure_reason(rec)}"
         with open(rec["log"], errors="replace") as f:
             text = f.read()
         if all(f"robot {i}: bridging" in text for i in ids):

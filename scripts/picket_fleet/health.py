@@ -162,7 +162,7 @@ def wait_healthy(run, sim_rec, watched, robot_ids, timeout_s, sim_log_offset=0, 
         for rec in watched:
             if state_of(rec) not in LIVE:
                 what = "the simulator" if rec["kind"] == "sim" else rec["name"]
-                return f"{what} exited: {failure_reason(rec['log'])}"
+                return f"{what} exited: {failure_reason(rec)}"
         if sim_rec is not None and state_of(sim_rec) == "stopped":
             return "the simulator is paused (SIGSTOP); 'picket fault sim resume' first"
         for rid, why in sim_log_refusals(sim_rec["log"], sim_log_offset).items() if sim_rec else ():
@@ -187,14 +187,14 @@ def wait_healthy(run, sim_rec, watched, robot_ids, timeout_s, sim_log_offset=0, 
         time.sleep(0.1)
     if not stepping:
         return (f"the simulator published no advancing frames within {timeout_s:.0f} s "
-                f"(its log: {failure_reason(sim_rec['log'])})" if sim_rec else "no frames")
+                f"(its log: {failure_reason(sim_rec)})" if sim_rec else "no frames")
     missing = sorted(set(robot_ids) - answering)
     parts = []
     for rid in missing:
         row = latest.get(rid)
         state = "never seen by the sim" if row is None else ("offline" if not row[4] else f"answered {row[5]}")
         rec = next((r for r in watched if r.get("id") == rid), None)
-        log = f"; its log: {failure_reason(rec['log'])}" if rec else ""
+        log = f"; its log: {failure_reason(rec)}" if rec else ""
         parts.append(f"robot {rid} ({state}{log})")
     return f"not answering frames within {timeout_s:.0f} s: " + ", ".join(parts)
 

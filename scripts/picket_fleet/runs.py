@@ -105,6 +105,8 @@ def start_process(run, procs, name, argv, kind, robot_id=None, netns=None, dds_c
     os.makedirs(log_dir, exist_ok=True)
     log_path = os.path.join(log_dir, name + ".log")
     log = open(log_path, "ab")
+    # a restarted process appends to the log of the one before it: its own lines start here
+    log_offset = log.seek(0, os.SEEK_END)
     full = (["ip", "netns", "exec", netns] if netns else []) + argv
     p = subprocess.Popen(full, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
                          env=fleet_env(procs["meta"], dds_config), start_new_session=True, cwd=run)
@@ -119,7 +121,7 @@ def start_process(run, procs, name, argv, kind, robot_id=None, netns=None, dds_c
     while time.time() < deadline and proc_state(p.pid, bin_name) == "dead" and p.poll() is None:
         time.sleep(0.01)
     rec = {"name": name, "kind": kind, "id": robot_id, "pid": p.pid, "binary": bin_name, "argv": argv,
-           "log": log_path, "netns": netns, "dds_config": dds_config, "started": time.time()}
+           "log": log_path, "log_offset": log_offset, "netns": netns, "dds_config": dds_config, "started": time.time()}
     procs["processes"].append(rec)
     save_procs(run, procs)
     return rec
@@ -155,11 +157,15 @@ def stop(recs, grace_s=3.0):
 _PREFIX = re.compile(r"^\[[^\]]*\] \[[^\]]*\] \[(\w+)\] ")
 
 
-def failure_reason(log_path, max_len=300):
-    """the line of a log that says why the process failed: the last error line, else the last line"""
+def failure_reason(log, max_len=300):
+    """the line of a log that says why the process failed: the last error line, else the last line.
+    `log` is a process record (only the lines its own incarnation wrote, from its log_offset on: a restarted
+    sim must not be blamed for its predecessor's last words) or a log path (the whole file)"""
+    log_path, offset = (log["log"], log.get("log_offset", 0)) if isinstance(log, dict) else (log, 0)
     try:
-        with open(log_path, errors="replace") as f:
-            lines = [ln.rstrip("\n") for ln in f if ln.strip()]
+        with open(log_path, "rb") as f:
+            f.seek(offset)
+            lines = [ln.rstrip("\n") for ln in f.read().decode(errors="replace").splitlines() if ln.strip()]
     except OSError:
         return "(no log)"
     if not lines:

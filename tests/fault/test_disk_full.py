@@ -94,6 +94,8 @@ def run(cli):
     rc, out = cli("fault", "heal")
     assert rc == 0, out
     assert "disk space freed" in out, out
+    # this fleet has no namespaces: heal must not claim it removed network faults
+    assert "every network fault removed" not in out and "without --netns" in out, out
     heal = [f for f in faults_lines(run_dir) if f["fault"] == "disk"][-1]
     status = wait_for("the monitor's status says its writes work again",
                       lambda: (lambda s: s if s and s.get("writes") and not s["writes"].get("failing") else None)(

@@ -195,6 +195,7 @@ class Faults(unittest.TestCase):
     def test_7_heal_and_the_fault_log(self):
         rc, out = self.cli("fault", "heal")
         self.assertEqual(rc, 0, out)
+        self.assertIn("every network fault removed", out)
         kinds = {f["fault"] for f in faults_lines(self.run_dir)}
         for k in ("loss", "partition", "bandwidth", "robot_kill", "robot_restart", "robot_pause", "sim_pause",
                   "sim_resume", "sim_restart", "monitor_kill", "network", "all"):

@@ -64,6 +64,24 @@ class Start(unittest.TestCase):
         self.assertEqual(runs.wait_gone([rec], 5.0), [])
         self.assertEqual(runs.state_of(rec), "dead")
 
+    def test_a_restarted_process_is_judged_by_its_own_lines(self):
+        # a restarted sim appends to the log of the one it replaces: the reason it failed must come from its
+        # own lines, never from the error its predecessor logged before it was killed
+        run = tempfile.mkdtemp(prefix="picket-health-test.")
+        self.addCleanup(shutil.rmtree, run, True)
+        procs = {"meta": {"dds_tag": "unit"}, "processes": []}
+        sh = shutil.which("sh")
+        old = runs.start_process(run, procs, "sim", [sh, "-c", "echo '[t] [sim] [error] old sim: bind failed'"],
+                                 "sim")
+        self.assertEqual(runs.wait_gone([old], 5.0), [])
+        self.assertEqual(runs.failure_reason(old), "old sim: bind failed")
+        new = runs.start_process(run, procs, "sim", [sh, "-c", "echo '[t] [sim] [info] stepping'; exit 3"], "sim")
+        self.assertEqual(runs.wait_gone([new], 5.0), [])
+        self.assertGreater(new["log_offset"], 0)
+        self.assertEqual(runs.failure_reason(new), "stepping")
+        # a path alone still reads the whole file (the last error in it)
+        self.assertEqual(runs.failure_reason(new["log"]), "old sim: bind failed")
+
 
 if __name__ == "__main__":
     unittest.main()
