@@ -1,6 +1,7 @@
 // bench_render: times picket::render::render on one thread in a thesis-like world (arena 30 x 16 m,
 // a passage lined with boxes and cylinders, 4 robots, 2 intruders) at three resolutions, and prints
-// the median and p90 time per frame as a table and as one JSON line.
+// the median and p90 time per frame as a table and as one JSON line, beside the same frames rendered without
+// view culling (render_every_prism, which must give the same bits).
 // usage: bench_render [frames_per_pose]   (default 100; every resolution renders every pose)
 #include <algorithm>
 #include <chrono>
@@ -152,8 +153,10 @@ double percentile(std::vector<double> v, double q) {
   return v[i];
 }
 
+using RenderFn = void (*)(const Scene&, const CameraModel&, const CameraPose&, Frame&, std::uint16_t);
+
 Result run(const Scene& scene, const std::vector<BenchPose>& poses, int width, int height,
-           int frames_per_pose) {
+           int frames_per_pose, RenderFn render_fn) {
   CameraModel camera;
   camera.width_px = width;
   camera.height_px = height;
@@ -162,11 +165,11 @@ Result run(const Scene& scene, const std::vector<BenchPose>& poses, int width, i
   times_ms.reserve(static_cast<std::size_t>(frames_per_pose) * poses.size());
   std::uint64_t hash = 1469598103934665603ULL;
   // warm-up: sizes the frame and the renderer's scratch
-  picket::render::render(scene, camera, poses.front().pose, frame, poses.front().skip_id);
+  render_fn(scene, camera, poses.front().pose, frame, poses.front().skip_id);
   for (const BenchPose& p : poses) {
     for (int i = 0; i < frames_per_pose; ++i) {
       const auto t0 = std::chrono::steady_clock::now();
-      picket::render::render(scene, camera, p.pose, frame, p.skip_id);
+      render_fn(scene, camera, p.pose, frame, p.skip_id);
       const auto t1 = std::chrono::steady_clock::now();
       times_ms.push_back(
           static_cast<double>(
@@ -197,15 +200,23 @@ int main(int argc, char** argv) {
     const std::vector<BenchPose> poses = bench_poses();
     const int sizes[][2] = {{160, 120}, {320, 240}, {640, 480}};
     std::vector<Result> results;
+    std::vector<Result> unculled;  // the reference without view culling: what culling saves, same bits
     for (const auto& s : sizes) {
-      results.push_back(run(scene, poses, s[0], s[1], frames_per_pose));
+      results.push_back(run(scene, poses, s[0], s[1], frames_per_pose, &picket::render::render));
+      unculled.push_back(run(scene, poses, s[0], s[1], frames_per_pose, &picket::render::render_every_prism));
+      if (unculled.back().hash != results.back().hash) {
+        std::fprintf(stderr, "bench_render: culled and unculled renders differ at %dx%d\n", s[0], s[1]);
+        return 1;
+      }
     }
     std::printf("bench_render: %zu prisms, %zu poses, %d frames per pose, one thread\n",
                 scene.prisms.size(), poses.size(), frames_per_pose);
-    std::printf("%-10s %8s %10s %10s  %s\n", "resolution", "frames", "median_ms", "p90_ms", "hash");
-    for (const Result& r : results) {
-      std::printf("%4dx%-5d %8zu %10.4f %10.4f  %016llx\n", r.width, r.height, r.frames,
-                  r.median_ms, r.p90_ms, static_cast<unsigned long long>(r.hash));
+    std::printf("%-10s %8s %10s %10s %18s  %s\n", "resolution", "frames", "median_ms", "p90_ms",
+                "unculled_median_ms", "hash");
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      const Result& r = results[i];
+      std::printf("%4dx%-5d %8zu %10.4f %10.4f %18.4f  %016llx\n", r.width, r.height, r.frames, r.median_ms,
+                  r.p90_ms, unculled[i].median_ms, static_cast<unsigned long long>(r.hash));
     }
     std::string json = "{\"bench\":\"render\",\"prisms\":" + std::to_string(scene.prisms.size()) +
                        ",\"results\":[";
@@ -214,8 +225,8 @@ int main(int argc, char** argv) {
       char buf[256];
       std::snprintf(buf, sizeof buf,
                     "%s{\"resolution\":\"%dx%d\",\"frames\":%zu,\"median_ms\":%.4f,\"p90_ms\":%.4f,"
-                    "\"hash\":\"%016llx\"}",
-                    i == 0 ? "" : ",", r.width, r.height, r.frames, r.median_ms, r.p90_ms,
+                    "\"unculled_median_ms\":%.4f,\"hash\":\"%016llx\"}",
+                    i == 0 ? "" : ",", r.width, r.height, r.frames, r.median_ms, r.p90_ms, unculled[i].median_ms,
                     static_cast<unsigned long long>(r.hash));
       json += buf;
     }

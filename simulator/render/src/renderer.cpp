@@ -400,8 +400,42 @@ double CameraModel::cx() const { return kHalf * width_px; }
 
 double CameraModel::cy() const { return kHalf * height_px; }
 
-void render(const Scene& scene, const CameraModel& camera, const CameraPose& pose, Frame& out,
-            std::uint16_t skip_object_id) {
+namespace {
+
+enum class Culling : std::uint8_t { kView, kNone };
+
+// distance from the point (f, l) of the camera's floor frame to the ray from the camera along (1, a)
+double distance_to_ray(double f, double l, double a) {
+  const double norm = std::hypot(1.0, a);
+  const double t = (f + l * a) / norm;  // along the ray
+  if (t <= 0.0) {
+    return std::hypot(f, l);
+  }
+  return std::fabs(l - a * f) / norm;  // across it
+}
+
+// whether any ray of the horizontal view wedge {s (1, a): s >= 0, a_lo <= a <= a_hi} can meet the prism's
+// footprint: its bounding circle must reach the wedge. Conservative (the margin keeps every prism a
+// rounding error away from the edge), so culling by it never removes a prism a column could hit.
+bool may_be_seen(const Prism& p, const CameraPose& pose, const SinCos& cam, double a_lo, double a_hi) {
+  const double wx = p.x_m - pose.x_m;
+  const double wy = p.y_m - pose.y_m;
+  const double f = cam.cos * wx + cam.sin * wy;   // ahead of the camera
+  const double l = -cam.sin * wx + cam.cos * wy;  // to its left
+  const double r = p.shape == PrismShape::kBox ? std::hypot(p.half_x_m, p.half_y_m) : p.radius_m;
+  constexpr double kMargin_m = 1e-6;
+  if (!(std::isfinite(f) && std::isfinite(l) && std::isfinite(r))) {
+    return true;  // leave the odd case to the exact tests
+  }
+  if (f > 0.0 && l >= a_lo * f && l <= a_hi * f) {
+    return true;  // the centre is inside the wedge
+  }
+  const double d = std::min(distance_to_ray(f, l, a_lo), distance_to_ray(f, l, a_hi));
+  return d <= r + kMargin_m * (1.0 + r);
+}
+
+void render_with(const Scene& scene, const CameraModel& camera, const CameraPose& pose, Frame& out,
+                 std::uint16_t skip_object_id, Culling cull) {
   const int width = std::max(camera.width_px, 0);
   const int height = std::max(camera.height_px, 0);
   const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
@@ -418,9 +452,16 @@ void render(const Scene& scene, const CameraModel& camera, const CameraPose& pos
   Scratch& work = scratch();
   const LightTerms light = make_light_terms(scene.light);
   const SinCos cam = sin_cos(pose.yaw_rad);
+  // the outermost columns' rays bound the view: a prism no column can see is left out, which changes no
+  // pixel (column_intervals would find no interval in front of the camera for it in any column)
+  const double a_left = -(kHalf - camera.cx()) / camera.fx();
+  const double a_right = -((width - kHalf) - camera.cx()) / camera.fx();
   work.prisms.clear();
   for (const Prism& p : scene.prisms) {
     if (skip_object_id != 0 && p.object_id == skip_object_id) {
+      continue;
+    }
+    if (cull == Culling::kView && !may_be_seen(p, pose, cam, a_right, a_left)) {
       continue;
     }
     work.prisms.push_back(prepare(p, pose, cam, light));
@@ -505,6 +546,18 @@ void render(const Scene& scene, const CameraModel& camera, const CameraPose& pos
       }
     }
   }
+}
+
+}  // namespace
+
+void render(const Scene& scene, const CameraModel& camera, const CameraPose& pose, Frame& out,
+            std::uint16_t skip_object_id) {
+  render_with(scene, camera, pose, out, skip_object_id, Culling::kView);
+}
+
+void render_every_prism(const Scene& scene, const CameraModel& camera, const CameraPose& pose, Frame& out,
+                        std::uint16_t skip_object_id) {
+  render_with(scene, camera, pose, out, skip_object_id, Culling::kNone);
 }
 
 }  // namespace picket::render

@@ -485,3 +485,44 @@ TEST_CASE("skip_object_id hides the camera's own body", "[render]") {
   CHECK(without.depth_mm == reference.depth_mm);
   CHECK(without.object_id == reference.object_id);
 }
+
+TEST_CASE("leaving out the prisms outside the view changes no pixel", "[render]") {
+  // random crowds of boxes and cylinders (turned, overlapping, some around the camera) seen from random
+  // poses, wide and narrow fields of view: render() culls by the view wedge, render_every_prism() does not
+  std::uint64_t state = 0x9e3779b97f4a7c15ULL;
+  auto uniform = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  std::size_t culled_views = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    Scene scene;
+    const int n = 20 + trial;
+    for (int i = 0; i < n; ++i) {
+      const Rgb8 c{static_cast<std::uint8_t>(40 + i * 7 % 200), static_cast<std::uint8_t>(30 + i * 13 % 200), 90};
+      const auto id = static_cast<std::uint16_t>(i + 1);
+      if (i % 3 == 0) {
+        scene.prisms.push_back(cylinder_prism(uniform(-8, 8), uniform(-8, 8), uniform(0.05, 1.5), 0.0,
+                                              uniform(0.1, 2.0), c, id));
+      } else {
+        scene.prisms.push_back(box_prism(uniform(-8, 8), uniform(-8, 8), uniform(-kPi, kPi), uniform(0.02, 3.0),
+                                         uniform(0.02, 0.6), uniform(0.0, 0.3), uniform(0.4, 2.0), c, id));
+      }
+    }
+    CameraModel cam = make_camera(trial % 2 == 0 ? 160 : 97, trial % 2 == 0 ? 120 : 61);
+    cam.hfov_deg = trial % 5 == 0 ? 120.0 : 57.0;
+    const CameraPose pose{uniform(-6, 6), uniform(-6, 6), uniform(0.1, 1.2), uniform(-4.0, 4.0)};
+    Frame culled, every;
+    picket::render::render(scene, cam, pose, culled, 0);
+    picket::render::render_every_prism(scene, cam, pose, every, 0);
+    REQUIRE(culled.rgb == every.rgb);
+    REQUIRE(culled.depth_mm == every.depth_mm);
+    REQUIRE(culled.object_id == every.object_id);
+    // the test means something only if the views show some prisms and leave others out
+    std::vector<bool> seen(static_cast<std::size_t>(n) + 1, false);
+    for (std::uint16_t id : every.object_id) seen[id] = true;
+    const auto shown = static_cast<std::size_t>(std::count(seen.begin() + 1, seen.end(), true));
+    if (shown > 0 && shown < static_cast<std::size_t>(n)) ++culled_views;
+  }
+  CHECK(culled_views > 40);
+}

@@ -121,4 +121,9 @@ struct Frame {
 void render(const Scene& scene, const CameraModel& camera, const CameraPose& pose, Frame& out,
             std::uint16_t skip_object_id = 0);
 
+// The same image, with every prism of the scene tested in every column (render() first leaves out the
+// prisms outside the horizontal field of view). The reference the tests hold render() to, bit for bit.
+void render_every_prism(const Scene& scene, const CameraModel& camera, const CameraPose& pose, Frame& out,
+                        std::uint16_t skip_object_id = 0);
+
 }  // namespace picket::render
