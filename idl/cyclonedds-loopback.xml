@@ -15,7 +15,7 @@
     </General>
     <Discovery>
       <ParticipantIndex>none</ParticipantIndex>
-      <LeaseDuration>1s</LeaseDuration>
+      <LeaseDuration>${PICKET_DDS_LEASE:-1s}</LeaseDuration>
       <Tag>${PICKET_DDS_TAG:-picket}</Tag>
     </Discovery>
     <Internal>

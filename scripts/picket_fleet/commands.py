@@ -221,7 +221,12 @@ def cmd_up(args, quiet=False):
     except (UserError, OSError) as e:
         teardown(run, procs)
         raise UserError(f"could not start the fleet: {e}; stopped what had started", 1)
-    why = wait_healthy(run, sim, [sim, recorder, monitor] + recording + robots + bridge, ids, fleet.HEALTH_TIMEOUT_S)
+    def progress(elapsed_s, stepping, answering):
+        if not quiet:
+            print(f"picket up: {answering} of {len(ids)} robots answering after {elapsed_s:.0f} s"
+                  + ("" if stepping else " (the simulator is not stepping yet)"), file=sys.stderr, flush=True)
+    why = wait_healthy(run, sim, [sim, recorder, monitor] + recording + robots + bridge, ids,
+                       fleet.health_timeout(len(ids)), progress=progress)
     if not why and bridge:
         why = fleet.wait_ros2_bridging(bridge[0], ids, fleet.HEALTH_TIMEOUT_S)
     if why:

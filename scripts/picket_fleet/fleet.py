@@ -11,6 +11,15 @@ from .runs import (BIN, LIVE, UserError, binary, failure_reason, live_records, l
                    start_process, state_of, stop)
 
 HEALTH_TIMEOUT_S = float(os.environ.get("PICKET_HEALTH_TIMEOUT", "45"))
+# robots beyond this many join one after another's discovery (every participant meets every other): each
+# adds this much to the wait for a fleet to answer (64 robots on 2 cores took longer than 45 s to answer)
+HEALTH_BASE_ROBOTS = 16
+HEALTH_PER_ROBOT_S = 1.0
+
+
+def health_timeout(robots):
+    """how long up (or a sim restart) waits for `robots` robots to answer"""
+    return HEALTH_TIMEOUT_S + HEALTH_PER_ROBOT_S * max(0, robots - HEALTH_BASE_ROBOTS)
 
 
 def host_of(procs, host):
@@ -165,7 +174,7 @@ def restart_sim(run, procs, reason):
     rec = start_process(run, procs, "sim", argv, "sim", None, ns, cfg)
     ids = live_robot_ids(procs)
     watched = [rec] + [r for r in live_records(procs) if r["kind"] == "robot"]
-    why = wait_healthy(run, rec, watched, ids, HEALTH_TIMEOUT_S, sim_log_offset=sim_off,
+    why = wait_healthy(run, rec, watched, ids, health_timeout(len(ids)), sim_log_offset=sim_off,
                        new_sim_after=before.get("frame", -1) if before else -1)
     return rec, ids, why
 

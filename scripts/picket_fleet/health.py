@@ -144,15 +144,21 @@ class NewSimFrames:
         return self.reset
 
 
-def wait_healthy(run, sim_rec, watched, robot_ids, timeout_s, sim_log_offset=0, new_sim_after=None):
+PROGRESS_EVERY_S = 5.0  # a wait longer than this says how far it got
+
+
+def wait_healthy(run, sim_rec, watched, robot_ids, timeout_s, sim_log_offset=0, new_sim_after=None, progress=None):
     """Waits until the sim steps (two frames, later sim time) and every robot in robot_ids is online and
     answers frames (its count grows between two frames read during the wait); `watched` are the records
     that must stay alive. new_sim_after: after a sim restart, the newest frame number of the old sim (the
     record's newest before it started; -1 for none), so only the new sim's frames count (NewSimFrames).
+    progress(elapsed_s, stepping, answering_count) is called every few seconds while it waits.
     Returns None when healthy, else the reason (from the failing process's log)."""
     tail = TruthTail(run)
     fresh = NewSimFrames(new_sim_after if new_sim_after is None or new_sim_after >= 0 else None)
-    deadline = time.time() + timeout_s
+    start = time.time()
+    deadline = start + timeout_s
+    next_progress = start + PROGRESS_EVERY_S
     first_t = None
     stepping = False
     answering = set()
@@ -184,6 +190,9 @@ def wait_healthy(run, sim_rec, watched, robot_ids, timeout_s, sim_log_offset=0, 
                 prev[rid] = row[5]
         if stepping and answering >= set(robot_ids):
             return None
+        if progress is not None and time.time() >= next_progress:
+            progress(time.time() - start, stepping, len(answering & set(robot_ids)))
+            next_progress += PROGRESS_EVERY_S
         time.sleep(0.1)
     if not stepping:
         return (f"the simulator published no advancing frames within {timeout_s:.0f} s "

@@ -1,5 +1,6 @@
 // picket-robot --id N: one friendly robot's brain as its own process. Parse, build, loop, clean exit.
 #include <CLI/CLI.hpp>
+#include <opencv2/core/utility.hpp>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
@@ -81,6 +82,9 @@ int main(int argc, char** argv) {
   options.robot_id = static_cast<std::uint32_t>(id);
   options.stale_stop_s = 2.0 * options.stale_limit_s;
   picket::wire::init_logging("picket-robot", options.robot_id);
+  // one thread for OpenCV: a 160x120 frame is too small to split, and OpenCV's worker pool (TBB here) woke
+  // its threads for every call, about 7 % of a robot's CPU in a 16-robot fleet; 64 robots share 2 cores
+  cv::setNumThreads(0);
   std::unique_ptr<picket::robot::Policy> policy;
   try {
     if (!pose.empty()) options.spawn_pose = parse_pose(pose);
