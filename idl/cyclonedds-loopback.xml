@@ -20,6 +20,10 @@
     </Discovery>
     <Internal>
       <SocketReceiveBufferSize min="default" max="8MB"/>
+      <Watermarks>
+        <WhcHighInit>${PICKET_DDS_WHC_HIGH_INIT:-30kB}</WhcHighInit>
+        <WhcAdaptive>${PICKET_DDS_WHC_ADAPTIVE:-true}</WhcAdaptive>
+      </Watermarks>
       <Test>
         <XmitLossiness>${PICKET_DDS_XMIT_LOSS_PERMILLE:-0}</XmitLossiness>
       </Test>

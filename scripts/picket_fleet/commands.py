@@ -172,8 +172,9 @@ def cmd_up(args, quiet=False):
     # caller listening in too (a test checking the report) says so with PICKET_TRUTH_LISTENERS
     listeners = int(os.environ.get("PICKET_TRUTH_LISTENERS", "0") or 0)
     sim_argv += ["--wait-truth-readers", str(2 + listeners + (1 if getattr(args, "record", False) else 0))]
-    if args.clock == "lockstep":
-        sim_argv += ["--wait-robots", str(len(ids))]
+    # frame 0 waits for the fleet in both clocks: a realtime --duration is the fleet's time, not the time
+    # its robots took to join (64 robots need about 20 s on 2 cores)
+    sim_argv += ["--wait-robots", str(len(ids))]
     if rtf:
         sim_argv += ["--rtf", str(rtf)]
     # sensor faults (picket fault latency / drop-frames): the sim re-reads this file when it changes

@@ -81,16 +81,32 @@ def start_robot(run, procs, robot_id, argv=None, pose=None):
                          "robot", robot_id, ns, cfg)
 
 
+# the sim is the world's clock: every robot waits for its frames, so it runs ahead of them on a busy host
+SIM_NICE = -10
+RECORDER_NICE = -5  # the truth record: what every health check and invariant reads
+
+
+def _priority_note(rec, what):
+    """one line when a process could not get the priority it asked for"""
+    n = rec.get("nice", {})
+    if n.get("asked", 0) < 0 and n.get("process") != n.get("asked"):
+        print(f"picket: {what} runs at normal priority (raising it needs root or CAP_SYS_NICE); a fleet of many "
+              f"robots on few cores may hold it back from real time", file=sys.stderr, flush=True)
+    return rec
+
+
 def start_sim(run, procs):
     ns, cfg = dds_config(run, procs, "sim", "sim")
-    return start_process(run, procs, "sim", procs["meta"]["sim_argv"], "sim", None, ns, cfg)
+    return _priority_note(start_process(run, procs, "sim", procs["meta"]["sim_argv"], "sim", None, ns, cfg,
+                                        nice=SIM_NICE), "the simulator")
 
 
 def start_recorder(run, procs):
     """the fleet's truth record (truth.jsonl), beside the sim so no fault cuts it off"""
     ns, cfg = dds_config(run, procs, "recorder", "sim")
     return start_process(run, procs, "recorder", [binary("picket-probe"), "truth", "--seconds", "0", "--out",
-                                                   os.path.join(run, "truth.jsonl")], "recorder", None, ns, cfg)
+                                                   os.path.join(run, "truth.jsonl")], "recorder", None, ns, cfg,
+                         nice=RECORDER_NICE)
 
 
 def start_mcap_recorder(run, procs, ros2=False):
@@ -167,11 +183,16 @@ def restart_sim(run, procs, reason):
     argv = list(procs["meta"]["sim_argv"])
     i = argv.index("--wait-truth-readers")
     argv[i + 1] = str(readers)
+    # in lockstep, for the robots alive now (not the fleet's first count: a killed or removed one never
+    # comes); in realtime not at all: the run is under way, and the robots rejoin as they hear it
+    if "--wait-robots" in argv:
+        lockstep = procs["meta"].get("clock") == "lockstep"
+        argv[argv.index("--wait-robots") + 1] = str(len(live_robot_ids(procs)) if lockstep else 0)
     ns, cfg = dds_config(run, procs, "sim", "sim")
     before = last_frame(run)  # the old sim's newest frame the recorder has: later ones may still come
     # the sim log is appended to: the old sim's refusals are not the new one's
     sim_off = log_size(old["log"]) if old is not None else 0
-    rec = start_process(run, procs, "sim", argv, "sim", None, ns, cfg)
+    rec = _priority_note(start_process(run, procs, "sim", argv, "sim", None, ns, cfg, nice=SIM_NICE), "the simulator")
     ids = live_robot_ids(procs)
     watched = [rec] + [r for r in live_records(procs) if r["kind"] == "robot"]
     why = wait_healthy(run, rec, watched, ids, health_timeout(len(ids)), sim_log_offset=sim_off,

@@ -99,8 +99,43 @@ def fleet_env(meta, config_path=None):
     return env
 
 
-def start_process(run, procs, name, argv, kind, robot_id=None, netns=None, dds_config=None):
-    """starts one process of the fleet in its own session (and namespace), logging to logs/NAME.log"""
+def _at_nice(nice):
+    """for Popen's preexec_fn (it runs in the child after setsid, before exec): the new session's
+    autogroup and the process at `nice`, so every thread it starts inherits it. Without the right to
+    (not root, no CAP_SYS_NICE) it stays at normal priority; start_process reports what it got."""
+    def apply():
+        try:
+            os.setpriority(os.PRIO_PROCESS, 0, nice)
+        except OSError:
+            pass
+        try:
+            with open("/proc/self/autogroup", "w") as f:
+                f.write(str(nice))
+        except OSError:
+            pass
+    return apply
+
+
+def priority_of(pid):
+    """(nice, autogroup nice or None) of a process"""
+    try:
+        nice = os.getpriority(os.PRIO_PROCESS, pid)
+    except OSError:
+        return None, None
+    try:
+        with open(f"/proc/{pid}/autogroup") as f:
+            group = int(f.read().split()[-1])
+    except (OSError, ValueError, IndexError):
+        group = None
+    return nice, group
+
+
+def start_process(run, procs, name, argv, kind, robot_id=None, netns=None, dds_config=None, nice=0):
+    """starts one process of the fleet in its own session (and namespace), logging to logs/NAME.log.
+    nice < 0 raises its scheduling priority where allowed: every process has a session, so an autogroup,
+    of its own, and the kernel shares the cores between autogroups equally: with 64 busy robots the sim
+    would get 1/66 of the machine, however much it needs (measured: rtf 0.02, the sim runnable but not
+    running). The record's "nice" says what the process got."""
     log_dir = os.path.join(run, "logs")
     os.makedirs(log_dir, exist_ok=True)
     log_path = os.path.join(log_dir, name + ".log")
@@ -109,7 +144,8 @@ def start_process(run, procs, name, argv, kind, robot_id=None, netns=None, dds_c
     log_offset = log.seek(0, os.SEEK_END)
     full = (["ip", "netns", "exec", netns] if netns else []) + argv
     p = subprocess.Popen(full, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                         env=fleet_env(procs["meta"], dds_config), start_new_session=True, cwd=run)
+                         env=fleet_env(procs["meta"], dds_config), start_new_session=True, cwd=run,
+                         preexec_fn=_at_nice(nice) if nice < 0 else None)
     log.close()
     bin_name = os.path.basename(argv[0])
     # wait until the pid is the program itself: `ip netns exec` execs it in place, and even a direct start
@@ -120,7 +156,9 @@ def start_process(run, procs, name, argv, kind, robot_id=None, netns=None, dds_c
     deadline = time.time() + 5.0
     while time.time() < deadline and proc_state(p.pid, bin_name) == "dead" and p.poll() is None:
         time.sleep(0.01)
+    got_nice, got_group = priority_of(p.pid) if nice < 0 else (0, None)
     rec = {"name": name, "kind": kind, "id": robot_id, "pid": p.pid, "binary": bin_name, "argv": argv,
+           "nice": {"asked": nice, "process": got_nice, "autogroup": got_group},
            "log": log_path, "log_offset": log_offset, "netns": netns, "dds_config": dds_config, "started": time.time()}
     procs["processes"].append(rec)
     save_procs(run, procs)

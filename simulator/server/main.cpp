@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"realtime", "lockstep"}));
   app.add_option("--rtf", options.rtf, "realtime: sim seconds per wall second (0 < rtf <= 1000)");
   app.add_option("--duration", options.duration_s, "stop after this many sim seconds (0 = until stopped)");
-  app.add_option("--wait-robots", options.wait_robots, "lockstep: hold frame 0 until this many robots are online");
+  app.add_option("--wait-robots", options.wait_robots, "hold frame 0 until this many robots are online (either clock)");
   app.add_option("--wait-robots-timeout", options.wait_robots_timeout_s, "... for at most this many wall seconds");
   app.add_option("--wait-truth-readers", options.wait_truth_readers,
                  "hold frame 0 until this many sim/truth readers (a monitor) are matched");

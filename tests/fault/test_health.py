@@ -5,6 +5,7 @@ import os
 import shutil
 import sys
 import tempfile
+import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
@@ -81,6 +82,28 @@ class Start(unittest.TestCase):
         self.assertEqual(runs.failure_reason(new), "stepping")
         # a path alone still reads the whole file (the last error in it)
         self.assertEqual(runs.failure_reason(new["log"]), "old sim: bind failed")
+
+    def test_a_process_started_at_a_higher_priority_has_it_in_every_thread(self):
+        # the sim runs ahead of its robots: its autogroup (its own session) and each of its threads at `nice`
+        if os.geteuid() != 0:
+            self.skipTest("raising a priority needs root or CAP_SYS_NICE")
+        run = tempfile.mkdtemp(prefix="picket-health-test.")
+        self.addCleanup(shutil.rmtree, run, True)
+        procs = {"meta": {"dds_tag": "unit"}, "processes": []}
+        prog = [os.path.realpath(sys.executable), "-c",
+                "import threading, time; threading.Thread(target=time.sleep, args=(30,)).start(); time.sleep(30)"]
+        rec = runs.start_process(run, procs, "hi", prog, "other", nice=-3)
+        plain = runs.start_process(run, procs, "plain", prog, "other")
+        try:
+            self.assertEqual(rec["nice"], {"asked": -3, "process": -3, "autogroup": -3})
+            self.assertEqual(runs.priority_of(plain["pid"])[0], 0)
+            deadline = time.time() + 5
+            while time.time() < deadline and len(os.listdir(f"/proc/{rec['pid']}/task")) < 2:
+                time.sleep(0.05)
+            for tid in os.listdir(f"/proc/{rec['pid']}/task"):
+                self.assertEqual(os.getpriority(os.PRIO_PROCESS, int(tid)), -3)
+        finally:
+            self.assertEqual(runs.stop([rec, plain], grace_s=2.0), [])
 
 
 if __name__ == "__main__":

@@ -415,8 +415,9 @@ struct SimServer::Impl {
   }
 
   void wait_for_robots() {
-    if (!lockstep() || options.wait_robots <= 0) return;
-    spdlog::info("lockstep: waiting for {} robots to come online", options.wait_robots);
+    // in either clock: a realtime run's duration is the fleet's, not the time its robots took to join
+    if (options.wait_robots <= 0) return;
+    spdlog::info("{}: waiting for {} robots to come online", lockstep() ? "lockstep" : "realtime", options.wait_robots);
     const StartQuorum quorum(options.wait_robots, options.wait_robots_timeout_s);
     auto linked = [this] {
       int n = 0;
@@ -424,7 +425,7 @@ struct SimServer::Impl {
       return n;
     };
     if (wait_for_quorum(quorum, DDS_MSECS(50), linked, [this] { handle_presence(); })) return;
-    spdlog::warn("lockstep: only {} of {} robots online after {:.0f} s; starting anyway",
+    spdlog::warn("{}: only {} of {} robots online after {:.0f} s; starting anyway", lockstep() ? "lockstep" : "realtime",
                  registry.online_ids().size(), quorum.want(), quorum.timeout_s());
   }
 
