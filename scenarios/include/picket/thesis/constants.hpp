@@ -3,6 +3,8 @@
 // picket_thesis): every layer may depend on it. Values picket chose itself do not belong here.
 #pragma once
 
+#include <array>
+
 namespace picket::thesis {
 
 // ---- the controller (Fig. 14, lines 18-21 of the thesis's C code) ----
@@ -20,7 +22,8 @@ inline constexpr double kTurnDelta_rad_s = 0.5;
 // ---- the sonars (3.2.2, Fig. 2-3; Fig. 14 line 18) ----
 // MAX_SENSOR_VALUE: a Webots sonar reads 1024 at 0 m (Fig. 14 line 18)
 inline constexpr double kSonarMaxValue = 1024.0;
-// the sonars detect obstacles within 5 m (3.2.2; 4.1 before Table 1)
+// the sonars detect obstacles within 5 m (3.2.2; 4.1 before Table 1); the raw value reaches 0 there
+// (Fig. 17 line 124: `distance = 5.0 * (1.0 - average / MAX_SENSOR_VALUE)`)
 inline constexpr double kSonarRange_m = 5.0;
 // no echo from a surface met at more than half the 45 deg reflection cone (3.2.2, Fig. 3)
 inline constexpr double kSonarMaxIncidence_deg = 22.5;
@@ -55,7 +58,28 @@ inline constexpr double kPioneerWidth_m = 0.38;          // body footprint acros
 inline constexpr double kPioneerHeight_m = 0.24;         // body height
 inline constexpr double kPioneerMass_kg = 9.0;           // body mass
 
+// one sonar of the front ring (robot frame: x forward, y left, origin mid-axle)
+struct SonarMount {
+  double x_m;        // position
+  double y_m;        // position
+  double angle_deg;  // beam axis, counter-clockwise from forward
+};
+// the ring, so0 on the left side (+90 deg) round the front to so7 on the right side (-90 deg) (3.2.2, Fig. 2;
+// the mounts as SEED.md gives them)
+inline constexpr std::array<SonarMount, kFrontSonars> kPioneerSonars{{{0.061, 0.140, 90.0},
+                                                                      {0.110, 0.121, 50.0},
+                                                                      {0.146, 0.079, 30.0},
+                                                                      {0.164, 0.028, 10.0},
+                                                                      {0.164, -0.028, -10.0},
+                                                                      {0.146, -0.079, -30.0},
+                                                                      {0.110, -0.121, -50.0},
+                                                                      {0.061, -0.140, -90.0}}};
+// the sonar ring's height above the floor (SEED.md)
+inline constexpr double kSonarHeight_m = 0.11;
+
 // ---- the intruders (4.3, Table 4: 1.45 m in about 13 s) ----
 inline constexpr double kIntruderSpeed_m_s = 0.11;
+// the followers of a moving intruder hold 1.79-1.82 m from it (4.3, Table 4)
+inline constexpr double kFollowDistance_m = 1.8;
 
 }  // namespace picket::thesis

@@ -24,6 +24,20 @@ NavigationResult run_raw(const std::array<double, kSonarCount>& raw) {
   return navigate_raw(raw, NavigationConfig{}, DriveConfig{});
 }
 
+// the defaults come from picket/thesis/constants.hpp; these are the thesis's C code's own numbers
+TEST_CASE("Algorithm 1's defaults are the thesis's numbers", "[navigation]") {
+  constexpr NavigationConfig nav;
+  STATIC_REQUIRE(nav.sonar_max_value == 1024.0);    // MAX_SENSOR_VALUE, Fig. 14 line 18
+  STATIC_REQUIRE(nav.sonar_max_range_m == 5.0);     // line 124
+  STATIC_REQUIRE(nav.obstacle_trigger_m == 3.2);    // line 130
+  STATIC_REQUIRE(nav.balance_band_m == 0.015);      // lines 133, 136
+  STATIC_REQUIRE(nav.no_obstacle_raw == 700.0);     // lines 141-149
+  constexpr DriveConfig drive;
+  STATIC_REQUIRE(drive.max_wheel_speed_rad_s == 5.24);  // MAX_SPEED, Fig. 14 line 21
+  STATIC_REQUIRE(drive.cruise_fraction == 0.5);         // line 69
+  STATIC_REQUIRE(drive.turn_delta_rad_s == 0.5);        // lines 133-138
+}
+
 TEST_CASE("sonar raw value follows the Webots lookup 1024 at 0 m to 0 at 5 m", "[navigation]") {
   const NavigationConfig config;
   CHECK(sonar_raw_value(0.0, config) == 1024.0);

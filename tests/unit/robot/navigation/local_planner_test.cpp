@@ -15,6 +15,25 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// the body and sonar ring come from picket/thesis/constants.hpp: the numbers, bit for bit, the planner was
+// tuned with (the Pioneer 3-DX's as SEED.md gives them) and the sim's sonar casts from
+TEST_CASE("the planner's body geometry and sonar ring are the Pioneer's", "[navigation]") {
+  constexpr BodyGeometry body;
+  STATIC_REQUIRE(body.wheel_radius_m == 0.0975);
+  STATIC_REQUIRE(body.axle_track_m == 0.33);
+  STATIC_REQUIRE(body.front_m == 0.225);
+  STATIC_REQUIRE(body.rear_m == 0.225);
+  STATIC_REQUIRE(body.half_width_m == 0.19);
+  constexpr std::array<std::array<double, 2>, kSonarCount> xy{{{0.061, 0.140}, {0.110, 0.121}, {0.146, 0.079},
+                                                              {0.164, 0.028}, {0.164, -0.028}, {0.146, -0.079},
+                                                              {0.110, -0.121}, {0.061, -0.140}}};
+  constexpr std::array<double, kSonarCount> deg{90.0, 50.0, 30.0, 10.0, -10.0, -30.0, -50.0, -90.0};
+  for (std::size_t i = 0; i < kSonarCount; ++i) {
+    CHECK(body.sonar_xy_m[i] == xy[i]);
+    CHECK(kSonarHeadingDeg[i] == deg[i]);
+  }
+}
+
 // a wall across the robot's path `distance_m` ahead of the origin, from y = -half to +half
 std::vector<LocalPoint> wall_ahead(double distance_m, double half_m = 3.0) {
   std::vector<LocalPoint> pts;

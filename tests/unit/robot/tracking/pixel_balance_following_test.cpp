@@ -17,12 +17,12 @@ FollowResult follow(int left, int right, double image_pixels = kSmall,
 }
 
 TEST_CASE("thresholds scale with the image: value * w * h / 32768", "[tracking]") {
-  CHECK(scaled_pixel_threshold(kThesisMinPixels, 256, 128) == 10.0);
-  CHECK(scaled_pixel_threshold(kThesisMaxPixels, 256, 128) == 3000.0);
-  CHECK(scaled_pixel_threshold(kThesisMinPixels, 160, 120) == Approx(5.859375));
-  CHECK(scaled_pixel_threshold(kThesisMaxPixels, 160, 120) == Approx(1757.8125));
-  CHECK(scaled_pixel_threshold(kThesisMinPixels, 320, 240) == 23.4375);
-  CHECK(scaled_pixel_threshold(kThesisMaxPixels, 320, 240) == 7031.25);
+  CHECK(scaled_pixel_threshold(thesis::kSearchBelowPixels, 256, 128) == 10.0);
+  CHECK(scaled_pixel_threshold(thesis::kStopAbovePixels, 256, 128) == 3000.0);
+  CHECK(scaled_pixel_threshold(thesis::kSearchBelowPixels, 160, 120) == Approx(5.859375));
+  CHECK(scaled_pixel_threshold(thesis::kStopAbovePixels, 160, 120) == Approx(1757.8125));
+  CHECK(scaled_pixel_threshold(thesis::kSearchBelowPixels, 320, 240) == 23.4375);
+  CHECK(scaled_pixel_threshold(thesis::kStopAbovePixels, 320, 240) == 7031.25);
 }
 
 TEST_CASE("more pixels on the left: steer left by +-0.5 around the base", "[tracking]") {

@@ -15,14 +15,15 @@
 #include "picket/monitor/truth_frame.hpp"
 #include "picket/monitor/truth_source.hpp"
 #include "picket/scenario/scenario.hpp"
+#include "picket/thesis/constants.hpp"
 
 namespace picket::monitor {
 
-// thesis Algorithm 1 (its Fig. 16): a midpoint P < 3.2 m means "obstacles around"
-inline constexpr double kThesisObstacleRange_m = 3.2;
-// thesis 3.5: fewer than 10 pixels of a 32768-pixel image means "nothing in view" (search)
-inline constexpr int kThesisSearchPixels = 10;
-inline constexpr int kThesisImagePixels = 32768;
+// the thesis's numbers the metrics judge by (picket/thesis/constants.hpp cites them): Algorithm 1's
+// midpoint trigger ("obstacles around"), and the search threshold of its reference image ("nothing in view")
+inline constexpr double kThesisObstacleRange_m = thesis::kObstacleTrigger_m;
+inline constexpr int kThesisSearchPixels = static_cast<int>(thesis::kSearchBelowPixels);
+inline constexpr int kThesisImagePixels = static_cast<int>(thesis::kReferenceImagePixels);
 
 // The thesis's 10-of-32768-pixel visibility threshold scaled to a width x height image (at least 1).
 std::uint32_t scaled_visibility_pixels(int width_px, int height_px);

@@ -7,27 +7,19 @@
 
 #include "picket/robot/sonar_scan.hpp"
 #include "picket/robot/wheel_command.hpp"
+#include "picket/thesis/constants.hpp"
 
 namespace picket::robot {
 
-// thesis Fig. 14 line 18: `#define MAX_SENSOR_VALUE 1024` (raw value at 0 m)
-inline constexpr double kThesisSonarMaxValue = 1024.0;
-// thesis line 124: `distance = 5.0 * (1.0 - average / MAX_SENSOR_VALUE)` (raw value 0 at 5 m)
-inline constexpr double kThesisSonarMaxRangeM = 5.0;
-// thesis line 130: `if (robot_set_value < 3.2)`: obstacles are around, steer
-inline constexpr double kThesisObstacleTriggerM = 3.2;
-// thesis lines 133, 136: `robot_set_value - distance_left > 0.015` / `< -0.015`
-inline constexpr double kThesisBalanceBandM = 0.015;
-// thesis lines 141-149: `find_target` iff every raw value `< 700.0`
-inline constexpr double kThesisNoObstacleRaw = 700.0;
-
-// thresholds of Algorithm 1
+// thresholds of Algorithm 1; the defaults are the thesis's own (picket/thesis/constants.hpp cites each:
+// MAX_SENSOR_VALUE, the range of its raw-to-metres line 124, the trigger of line 130, the band of lines
+// 133/136, the "no obstacle" bound of lines 141-149)
 struct NavigationConfig {
-  double sonar_max_value{kThesisSonarMaxValue};       // raw value of a sonar at 0 m
-  double sonar_max_range_m{kThesisSonarMaxRangeM};    // range at which the raw value reaches 0
-  double obstacle_trigger_m{kThesisObstacleTriggerM}; // steer only when the set point P is nearer
-  double balance_band_m{kThesisBalanceBandM};         // |P - dL| within this: go straight
-  double no_obstacle_raw{kThesisNoObstacleRaw};       // "no obstacle" iff every raw value is below
+  double sonar_max_value{thesis::kSonarMaxValue};        // raw value of a sonar at 0 m
+  double sonar_max_range_m{thesis::kSonarRange_m};       // range at which the raw value reaches 0
+  double obstacle_trigger_m{thesis::kObstacleTrigger_m}; // steer only when the set point P is nearer
+  double balance_band_m{thesis::kBalanceBand_m};         // |P - dL| within this: go straight
+  double no_obstacle_raw{thesis::kNoObstacleRaw};        // "no obstacle" iff every raw value is below
 };
 
 // which branch of thesis lines 130-140 produced the wheel speeds

@@ -11,21 +11,27 @@
 
 #include "picket/robot/sonar_scan.hpp"
 #include "picket/robot/wheel_command.hpp"
+#include "picket/thesis/constants.hpp"
 
 namespace picket::robot {
 
-// Pioneer 3-DX body and sonar geometry (SEED.md; simulator/sensors sonar.hpp mounts)
+// the Pioneer's sonar mounts (x, y) in the robot frame, so0..so7 (picket/thesis/constants.hpp)
+constexpr std::array<std::array<double, 2>, kSonarCount> pioneer_sonar_xy() {
+  static_assert(thesis::kPioneerSonars.size() == kSonarCount);
+  std::array<std::array<double, 2>, kSonarCount> xy{};
+  for (std::size_t i = 0; i < kSonarCount; ++i) xy[i] = {thesis::kPioneerSonars[i].x_m, thesis::kPioneerSonars[i].y_m};
+  return xy;
+}
+
+// Pioneer 3-DX body and sonar geometry (the thesis's numbers: picket/thesis/constants.hpp)
 struct BodyGeometry {
-  double wheel_radius_m{0.0975};  // drive wheel radius
-  double axle_track_m{0.33};      // distance between the wheels
-  double front_m{0.225};          // robot origin (mid-axle) to the front face
-  double rear_m{0.225};           // robot origin to the rear face
-  double half_width_m{0.19};      // half the body width
-  double turn_radius_m{0.294};    // the corners' circle when it turns in place
-  // sonar mounts (x, y) in the robot frame, so0..so7
-  std::array<std::array<double, 2>, kSonarCount> sonar_xy_m{{{0.061, 0.140}, {0.110, 0.121}, {0.146, 0.079},
-                                                             {0.164, 0.028}, {0.164, -0.028}, {0.146, -0.079},
-                                                             {0.110, -0.121}, {0.061, -0.140}}};
+  double wheel_radius_m{thesis::kPioneerWheelRadius_m};  // drive wheel radius
+  double axle_track_m{thesis::kPioneerAxleTrack_m};      // distance between the wheels
+  double front_m{thesis::kPioneerLength_m / 2};          // robot origin (mid-axle) to the front face
+  double rear_m{thesis::kPioneerLength_m / 2};           // robot origin to the rear face
+  double half_width_m{thesis::kPioneerWidth_m / 2};      // half the body width
+  double turn_radius_m{0.294};    // the corners' circle when it turns in place: hypot(front, half width), to the mm
+  std::array<std::array<double, 2>, kSonarCount> sonar_xy_m{pioneer_sonar_xy()};  // sonar mounts (x, y), so0..so7
 };
 
 // a point in the robot frame (x ahead, y left), metres

@@ -5,15 +5,22 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "picket/thesis/constants.hpp"
+
 namespace picket::robot {
 
 // so0..so7: so0..so3 are the left side, so4..so7 the right side (thesis Fig. 16-17 lines 73-104)
 inline constexpr std::size_t kSonarCount = 8;
 inline constexpr std::size_t kLeftSonarCount = 4;
 
-// sonar headings, degrees, positive to the left (so0 = +90 ... so7 = -90)
-inline constexpr std::array<double, kSonarCount> kSonarHeadingDeg{90.0, 50.0, 30.0, 10.0,
-                                                                  -10.0, -30.0, -50.0, -90.0};
+// sonar headings, degrees, positive to the left (so0 on the left ... so7 on the right): the Pioneer's
+// ring (picket/thesis/constants.hpp)
+inline constexpr std::array<double, kSonarCount> kSonarHeadingDeg = [] {
+  static_assert(thesis::kPioneerSonars.size() == kSonarCount);
+  std::array<double, kSonarCount> deg{};
+  for (std::size_t i = 0; i < kSonarCount; ++i) deg[i] = thesis::kPioneerSonars[i].angle_deg;
+  return deg;
+}();
 
 // ranges in metres, +inf when a sonar hears no echo
 struct SonarScan {

@@ -11,12 +11,13 @@
 #include "picket/robot/local_planner.hpp"
 #include "picket/robot/target_board.hpp"
 #include "picket/robot/wedge_escape.hpp"
+#include "picket/thesis/constants.hpp"
 
 namespace picket::robot {
 
 // keeping the standoff and telling a dropout from a loss
 struct PursuitParams {
-  double standoff_m{1.8};           // depth of the target's near face to hold (thesis Table 4)
+  double standoff_m{thesis::kFollowDistance_m};  // depth of the target's near face to hold (thesis Table 4)
   double hold_band_m{0.12};         // within this of the standoff: "stop" (holding)
   double gain_per_s{0.9};           // forward speed per metre of standoff error
   double feedforward{1.0};          // share of the target's radial speed added to the command

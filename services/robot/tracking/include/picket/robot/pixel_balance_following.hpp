@@ -5,26 +5,21 @@
 #include <string_view>
 
 #include "picket/robot/wheel_command.hpp"
+#include "picket/thesis/constants.hpp"
 
 namespace picket::robot {
-
-// thesis Fig. 19 line 158: `float total_pixel = 32768;` the image the pixel thresholds are for
-inline constexpr double kThesisImagePixels = 32768.0;
-// thesis Fig. 20: `if (detected_pixel < 10)` search
-inline constexpr double kThesisMinPixels = 10.0;
-// thesis Fig. 20: `if (detected_pixel > 3000)` stop (about 9 % of the image)
-inline constexpr double kThesisMaxPixels = 3000.0;
 
 // Scales a pixel count given for a reference image to a width x height image:
 // value * (width * height) / reference_pixels.
 double scaled_pixel_threshold(double value, int width_px, int height_px,
-                              double reference_pixels = kThesisImagePixels);
+                              double reference_pixels = thesis::kReferenceImagePixels);
 
-// pixel thresholds of the following rule, given for a reference image size
+// pixel thresholds of the following rule, given for a reference image size; the defaults are the
+// thesis's own (picket/thesis/constants.hpp: Fig. 20's search and stop counts, Fig. 18's total_pixel)
 struct FollowingConfig {
-  double min_pixels{kThesisMinPixels};                  // fewer (scaled): search turn
-  double max_pixels{kThesisMaxPixels};                  // more (scaled): stop
-  double reference_image_pixels{kThesisImagePixels};    // image size the two counts are for
+  double min_pixels{thesis::kSearchBelowPixels};                 // fewer (scaled): search turn
+  double max_pixels{thesis::kStopAbovePixels};                   // more (scaled): stop
+  double reference_image_pixels{thesis::kReferenceImagePixels};  // image size the two counts are for
 };
 
 // which rule of Fig. 20 set the wheels (the later rules override the earlier ones)
@@ -32,7 +27,7 @@ enum class FollowBranch {
   kSteerLeft,   // more pixels in the left half
   kSteerRight,  // more pixels in the right half
   kStraight,    // equal halves
-  kSearch,      // total < min (scaled): turn in place to the left
+  kSearch,      // total < min (scaled): pivot left on the left wheel (left 0, right cruise)
   kStop,        // total > max (scaled): close enough, stop
 };
 
