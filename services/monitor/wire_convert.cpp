@@ -1,5 +1,6 @@
 #include "wire_convert.hpp"
 
+#include "picket/wire/sample.hpp"
 #include "picket/wire/topics.hpp"
 
 #include <cmath>
@@ -32,23 +33,18 @@ TruthFrame to_truth_frame(const picket_msg_WorldTruth& m) {
   t.t_s = seconds(m.sim_time_ns);
   t.wall_time_s = m.wall_time_s;
   t.rtf = m.rtf;
-  t.bodies.reserve(m.bodies._length);
-  for (std::uint32_t i = 0; i < m.bodies._length; ++i) {
-    const picket_msg_BodyTruth& b = m.bodies._buffer[i];
+  t.bodies.reserve(wire::view(m.bodies).size());
+  for (const picket_msg_BodyTruth& b : wire::view(m.bodies)) {
     t.bodies.push_back({str(b.name), to_kind(b.kind), b.robot_id, b.x_m, b.y_m, b.yaw_rad, b.vx_m_s, b.vy_m_s});
   }
-  t.views.reserve(m.views._length);
-  for (std::uint32_t i = 0; i < m.views._length; ++i) {
-    const picket_msg_CameraTruth& v = m.views._buffer[i];
+  t.views.reserve(wire::view(m.views).size());
+  for (const picket_msg_CameraTruth& v : wire::view(m.views)) {
     t.views.push_back({v.robot_id, str(v.intruder), v.pixels, static_cast<double>(v.distance_m)});
   }
-  t.contacts.reserve(m.contacts._length);
-  for (std::uint32_t i = 0; i < m.contacts._length; ++i) {
-    t.contacts.push_back({str(m.contacts._buffer[i].a), str(m.contacts._buffer[i].b)});
-  }
-  t.robots.reserve(m.robots._length);
-  for (std::uint32_t i = 0; i < m.robots._length; ++i) {
-    const picket_msg_RobotTruth& r = m.robots._buffer[i];
+  t.contacts.reserve(wire::view(m.contacts).size());
+  for (const picket_msg_ContactTruth& c : wire::view(m.contacts)) t.contacts.push_back({str(c.a), str(c.b)});
+  t.robots.reserve(wire::view(m.robots).size());
+  for (const picket_msg_RobotTruth& r : wire::view(m.robots)) {
     RobotSample s;
     s.robot_id = r.robot_id;
     s.online = r.online;
@@ -68,10 +64,10 @@ TruthFrame to_truth_frame(const picket_msg_WorldTruth& m) {
 
 std::optional<std::string> claim_out_of_bounds(const picket_msg_Claim& m) {
   auto too_long = [](const char* s) { return s != nullptr && ::strnlen(s, kMaxClaimString + 1) > kMaxClaimString; };
-  if (m.sightings._length > kMaxClaimSightings) return std::string("too_many_sightings");
+  if (wire::length(m.sightings) > kMaxClaimSightings) return std::string("too_many_sightings");
   if (too_long(m.target)) return std::string("string_too_long");
-  for (std::uint32_t i = 0; i < m.sightings._length; ++i) {
-    if (too_long(m.sightings._buffer[i].intruder)) return std::string("string_too_long");
+  for (const picket_msg_Sighting& s : wire::view(m.sightings)) {
+    if (too_long(s.intruder)) return std::string("string_too_long");
   }
   return std::nullopt;
 }
@@ -98,9 +94,8 @@ ClaimSample to_claim(const picket_msg_Claim& m) {
                      {"claims_not_owner", r.claims_not_owner},     {"claims_no_presence", r.claims_no_presence},
                      {"claims_unknown_writer", r.claims_unknown_writer},
                      {"claims_malformed", r.claims_malformed}};
-  c.sightings.reserve(m.sightings._length);
-  for (std::uint32_t i = 0; i < m.sightings._length; ++i) {
-    const picket_msg_Sighting& s = m.sightings._buffer[i];
+  c.sightings.reserve(wire::view(m.sightings).size());
+  for (const picket_msg_Sighting& s : wire::view(m.sightings)) {
     c.sightings.push_back({str(s.intruder), s.pixels_left, s.pixels_right, static_cast<double>(s.distance_m),
                            static_cast<double>(s.bearing_rad)});
   }
@@ -116,10 +111,11 @@ CameraImage to_camera_image(const picket_msg_RgbdFrame& m) {
   CameraImage img;
   img.frame = m.frame;
   const std::size_t expected = static_cast<std::size_t>(m.intrinsics.width_px) * m.intrinsics.height_px * 3;
-  if (m.color_encoding != picket_msg_COLOR_RGB8 || expected == 0 || m.color._length < expected) return img;
+  const auto color = wire::view(m.color);
+  if (m.color_encoding != picket_msg_COLOR_RGB8 || expected == 0 || color.size() < expected) return img;
   img.width_px = m.intrinsics.width_px;
   img.height_px = m.intrinsics.height_px;
-  img.rgb.assign(m.color._buffer, m.color._buffer + expected);
+  img.rgb.assign(color.begin(), color.begin() + static_cast<std::ptrdiff_t>(expected));
   return img;
 }
 

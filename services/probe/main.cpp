@@ -25,6 +25,7 @@
 #include "picket/sim/world.hpp"
 #include "picket/wire/log.hpp"
 #include "picket/wire/participant.hpp"
+#include "picket/wire/sample.hpp"
 #include "picket/wire/waitset.hpp"
 
 namespace {
@@ -102,13 +103,11 @@ json frame_line(const picket_msg_WorldTruth& w) {
   json robots = json::object();
   json intruders = json::object();
   std::map<std::uint32_t, const picket_msg_BodyTruth*> bodies;
-  for (std::uint32_t i = 0; i < w.bodies._length; ++i) {
-    const picket_msg_BodyTruth& b = w.bodies._buffer[i];
+  for (const picket_msg_BodyTruth& b : picket::wire::view(w.bodies)) {
     if (b.kind == picket_msg_BODY_ROBOT) bodies[b.robot_id] = &b;
-    if (b.kind == picket_msg_BODY_INTRUDER) intruders[b.name] = {b.x_m, b.y_m};
+    if (b.kind == picket_msg_BODY_INTRUDER) intruders[std::string(picket::wire::view(b.name))] = {b.x_m, b.y_m};
   }
-  for (std::uint32_t i = 0; i < w.robots._length; ++i) {
-    const picket_msg_RobotTruth& r = w.robots._buffer[i];
+  for (const picket_msg_RobotTruth& r : picket::wire::view(w.robots)) {
     json row = {nullptr, nullptr, nullptr, nullptr, r.online, r.frames_answered, r.watchdog_stopped, r.session,
                 r.left_rad_s, r.right_rad_s, r.frames_dropped, r.injected_latency_ms, r.last_answered_frame};
     if (auto b = bodies.find(r.robot_id); b != bodies.end()) {
@@ -121,8 +120,8 @@ json frame_line(const picket_msg_WorldTruth& w) {
     robots[std::to_string(r.robot_id)] = row;
   }
   json contacts = json::array();
-  for (std::uint32_t i = 0; i < w.contacts._length; ++i) {
-    contacts.push_back({w.contacts._buffer[i].a, w.contacts._buffer[i].b});
+  for (const picket_msg_ContactTruth& c : picket::wire::view(w.contacts)) {
+    contacts.push_back({std::string(picket::wire::view(c.a)), std::string(picket::wire::view(c.b))});
   }
   return {{"t", static_cast<double>(w.sim_time_ns) * 1e-9},
           {"frame", w.frame},
@@ -226,9 +225,8 @@ int read_truth(double seconds, const std::string& out_path, picket::wire::Shutdo
     for (std::size_t i = 0; i < cs.size() && out.is_open(); ++i) {
       if (!cs.info(i).valid_data) continue;
       json sees = json::array();  // the intruders in its view (a teammate able to take a target over)
-      for (std::uint32_t k = 0; k < cs[i].sightings._length; ++k) {
-        const char* name = cs[i].sightings._buffer[k].intruder;
-        sees.push_back(name != nullptr ? name : "");
+      for (const picket_msg_Sighting& s : picket::wire::view(cs[i].sightings)) {
+        sees.push_back(std::string(picket::wire::view(s.intruder)));
       }
       out.line(json{{"claim", cs[i].robot_id},
                     {"t", static_cast<double>(cs[i].sim_time_ns) * 1e-9},

@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <string>
-#include <thread>
 
 #include "picket/wire/log.hpp"
 #include "picket/wire/sample.hpp"
@@ -101,7 +100,12 @@ int main(int argc, char** argv) {
     active = false;
     forward = turn = 0.0;
     publish();
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    // the release reaches the sim before the participant goes; a sim that is gone cannot acknowledge: bounded
+    constexpr dds_duration_t kReleaseAckTimeout = DDS_SECS(1);
+    if (!writer.wait_for_acks(kReleaseAckTimeout)) {
+      spdlog::warn("the sim did not acknowledge the release of intruder '{}' within 1 s", intruder);
+      return 1;
+    }
     spdlog::info("released intruder '{}'", intruder);
     return 0;
   } catch (const std::exception& e) {

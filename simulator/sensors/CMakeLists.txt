@@ -17,7 +17,7 @@ picket_add_flags(bench_sonar)
 # bench_shm: RGB-D frames through loopback UDP or iceoryx shared memory (scripts/bench_shm)
 idlc_generate(TARGET picket_bench_frames_idl FILES bench/bench_frames.idl DEFAULT_EXTENSIBILITY final)
 add_executable(bench_shm bench/bench_shm.cpp)
-target_link_libraries(bench_shm PRIVATE picket_bench_frames_idl CycloneDDS::ddsc)
+target_link_libraries(bench_shm PRIVATE picket_bench_frames_idl picket_wire CycloneDDS::ddsc)
 picket_add_flags(bench_shm)
 
 # bench_discovery_node: one robot-shaped participant for scripts/bench_discovery

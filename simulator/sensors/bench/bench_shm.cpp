@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "bench_frames.h"
+#include "picket/wire/sample.hpp"
 
 namespace {
 
@@ -148,8 +149,8 @@ int publish(int robots, Mode mode, double seconds, double rate_hz) {
         picket_bench_RgbdSeq s{};
         s.robot_id = robot;
         s.frame = frame;
-        s.color = {static_cast<uint32_t>(kColorBytes), static_cast<uint32_t>(kColorBytes), color.data(), false};
-        s.depth_mm = {static_cast<uint32_t>(kDepthPixels), static_cast<uint32_t>(kDepthPixels), depth.data(), false};
+        s.color = picket::wire::borrow_seq(color);
+        s.depth_mm = picket::wire::borrow_seq(depth);
         s.sent_ns = dds_time();
         rc = dds_write(w, &s);
       } else {
@@ -217,9 +218,11 @@ int subscribe(std::uint32_t robot, Mode mode, const std::string& out_path) {
         const auto* s = static_cast<const picket_bench_RgbdSeq*>(samples[i]);
         frame = s->frame;
         sent = s->sent_ns;
-        color = s->color._buffer;
-        depth = reinterpret_cast<const std::uint8_t*>(s->depth_mm._buffer);
-        sizes_ok = s->color._length == kColorBytes && s->depth_mm._length == kDepthPixels && s->robot_id == robot;
+        const auto c = picket::wire::view(s->color);
+        const auto d = picket::wire::view(s->depth_mm);
+        color = c.data();
+        depth = reinterpret_cast<const std::uint8_t*>(d.data());
+        sizes_ok = c.size() == kColorBytes && d.size() == kDepthPixels && s->robot_id == robot;
       } else {
         const auto* s = static_cast<const picket_bench_RgbdFixed*>(samples[i]);
         frame = s->frame;

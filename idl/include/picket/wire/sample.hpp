@@ -84,6 +84,18 @@ auto view(const Seq& seq) {
   return std::span<const T>(seq._buffer, seq._length);
 }
 
+// How many elements a received sequence says it holds (its _length), whether or not it has them: a
+// size check refuses a sample whose count is over its bound, or that names elements it has no buffer
+// for (length(seq) != view(seq).size()).
+template <class Seq>
+  requires requires(const Seq& s) {
+    s._buffer;
+    s._length;
+  }
+std::uint32_t length(const Seq& seq) {
+  return seq._length;
+}
+
 // A received string member ("" for a null pointer); valid while the sample is.
 inline std::string_view view(const char* s) { return s == nullptr ? std::string_view() : std::string_view(s); }
 

@@ -11,7 +11,6 @@
 #include <limits>
 #include <map>
 #include <random>
-#include <thread>
 
 #include "picket/common/claim_gate.hpp"
 #include "picket/robot/frame_freshness.hpp"
@@ -30,6 +29,8 @@ constexpr auto kAwaitSimTimeout = std::chrono::milliseconds(250);
 constexpr double kClaimLogPeriodS = 5.0;
 // a teammate claim this far behind the one kept for it comes from a restarted sim (its clock starts at 0)
 constexpr double kClockRestart_s = 2.0;
+// at exit: how long the zero command (and, as long again, the last claims) may wait for their readers' acks
+constexpr dds_duration_t kExitAckTimeout = DDS_SECS(1);
 
 // why a teammate's claim was not credited
 enum class ClaimRefusal : std::uint8_t { kNotOwner, kNoPresence, kUnknownWriter, kMalformed };
@@ -509,7 +510,15 @@ struct RobotNode::Impl {
                    source.refused(SourceRefusal::kNotTheSim), source.refused(SourceRefusal::kBeforeSim),
                    source.refused(SourceRefusal::kUnknownWriter), source.refused(SourceRefusal::kForeignEvent));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    // the zero command and the last claim reach the sim, the teammates and the monitor before the participant
+    // goes (as the sim does at its exit); a reader that is gone cannot acknowledge, so each wait is bounded
+    const bool wheels_acked = wheels.wait_for_acks(kExitAckTimeout);
+    const bool claims_acked = claims.wait_for_acks(kExitAckTimeout);
+    if (!wheels_acked || !claims_acked) {
+      spdlog::warn("at exit, not every reader acknowledged within {} s: zero command {}, last claims {}",
+                   kExitAckTimeout / DDS_NSECS_IN_SEC, wheels_acked ? "acked" : "not acked",
+                   claims_acked ? "acked" : "not acked");
+    }
     return kExitOk;
   }
 

@@ -39,11 +39,13 @@ SonarScan scan_from_wire(const picket_msg_SonarScan& s) {
 ImageView view_from_wire(const picket_msg_RgbdFrame& f) {
   ImageView v;
   const long n = static_cast<long>(f.intrinsics.width_px) * f.intrinsics.height_px;
-  if (n <= 0 || f.color._length != static_cast<std::uint32_t>(n * 3)) return v;
+  const auto color = wire::view(f.color);
+  const auto depth = wire::view(f.depth_mm);
+  if (n <= 0 || color.size() != static_cast<std::size_t>(n * 3)) return v;
   v.width_px = static_cast<int>(f.intrinsics.width_px);
   v.height_px = static_cast<int>(f.intrinsics.height_px);
-  v.rgb = f.color._buffer;
-  v.depth_mm = f.depth_mm._length == static_cast<std::uint32_t>(n) ? f.depth_mm._buffer : nullptr;
+  v.rgb = color.data();
+  v.depth_mm = depth.size() == static_cast<std::size_t>(n) ? depth.data() : nullptr;
   v.fx_px = std::isfinite(f.intrinsics.fx_px) && f.intrinsics.fx_px > 0.0F ? f.intrinsics.fx_px : 0.0;
   v.cx_px = std::isfinite(f.intrinsics.cx_px) ? f.intrinsics.cx_px : 0.0;
   return v;
@@ -62,9 +64,9 @@ PeerClaim peer_from_wire(const picket_msg_Claim& c) {
   p.target = std::string(wire::view(c.target));
   p.target_distance_m = c.target_distance_m;
   p.target_bearing_rad = c.target_bearing_rad;
-  p.sightings.reserve(c.sightings._length);
-  for (std::uint32_t i = 0; i < c.sightings._length; ++i) {
-    const picket_msg_Sighting& s = c.sightings._buffer[i];
+  const auto sightings = wire::view(c.sightings);
+  p.sightings.reserve(sightings.size());
+  for (const picket_msg_Sighting& s : sightings) {
     p.sightings.push_back({std::string(wire::view(s.intruder)), s.distance_m, s.bearing_rad});
   }
   return p;
@@ -78,8 +80,9 @@ std::optional<std::string> claim_malformed(const picket_msg_Claim& c, std::span<
   if (c.mode < picket_msg_MODE_NAVIGATE || c.mode > picket_msg_MODE_FAILSAFE) {
     return "mode " + std::to_string(static_cast<long long>(c.mode)) + " is unknown";
   }
-  if (c.sightings._length > picket_msg_MAX_SIGHTINGS || (c.sightings._length > 0 && c.sightings._buffer == nullptr)) {
-    return std::to_string(c.sightings._length) + " sightings (at most " + std::to_string(picket_msg_MAX_SIGHTINGS) + ")";
+  if (const std::uint32_t n = wire::length(c.sightings);
+      n > picket_msg_MAX_SIGHTINGS || wire::view(c.sightings).size() != n) {
+    return std::to_string(n) + " sightings (at most " + std::to_string(picket_msg_MAX_SIGHTINGS) + ")";
   }
   if (classes.empty()) return std::nullopt;
   auto known = [&](std::string_view name) {
@@ -142,8 +145,7 @@ ClaimSample::ClaimSample(const Decision& d, const SonarScan& scan, const ImageVi
   sample_.x_m = scan.odom_x_m;
   sample_.y_m = scan.odom_y_m;
   sample_.yaw_rad = scan.odom_yaw_rad;
-  const auto n = static_cast<std::uint32_t>(sightings_.size());
-  sample_.sightings = {n, n, sightings_.data(), false};
+  sample_.sightings = wire::borrow_seq(sightings_);
   sample_.left_rad_s = ctx.wheels.left_rad_s;
   sample_.right_rad_s = ctx.wheels.right_rad_s;
   sample_.decision_us = ctx.decision_us;
