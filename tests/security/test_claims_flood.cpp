@@ -24,14 +24,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-const char* kWorld = R"(name: claims_flood
-arena: {size: [16, 12]}
-robots:
-  - {id: 1, start: {x: 4.0, y: 6.0, yaw_deg: 0}}
-  - {id: 2, start: {x: 1.5, y: 10.5, yaw_deg: 135}}
-intruders:
-  - {name: blue, color: [20, 40, 230], start: {x: 10.0, y: 6.0, yaw_deg: 0}, motion: {kind: still}}
-)";
+const std::string kWorld = forgery_world("claims_flood");
 
 // robot 2's credited claims of one session: how many, and the span of their sequence numbers
 struct Share {
@@ -77,18 +70,8 @@ TEST_CASE("robot and monitor: a claims flood for a live robot's id and a fake id
   picket::wire::Writer<picket_msg_Claim> forger(forging.participant(), std::string(picket::wire::kFleetClaimsTopic),
                                                 picket::wire::Profile::kClaim);
   REQUIRE(forger.wait_for_readers(3, 20000ms));  // robot 1, robot 2, the monitor intake
-  picket_msg_Sighting blue{};
-  picket::wire::assign(blue.intruder, "blue");
-  blue.pixels_left = blue.pixels_right = 4000;
-  blue.distance_m = 0.6F;
-  picket_msg_Claim c{};
-  c.mode = picket_msg_MODE_PURSUE;
-  picket::wire::assign(c.target, "blue");
-  c.target_distance_m = 0.6F;
-  c.has_pose = true;
-  c.x_m = 9.2;
-  c.y_m = 6.0;
-  c.sightings = {1, 1, &blue, false};
+  ForgedPursuit pursuit;
+  picket_msg_Claim& c = pursuit.claim();
 
   // and, from the same participant, robot 5 announced (nobody else runs it: the forger owns that id) with
   // absurd claims: frame 2^62, a colour the robots do not have; robots refuse them as malformed
@@ -172,11 +155,7 @@ TEST_CASE("robot and monitor: a claims flood for a live robot's id and a fake id
   REQUIRE(std::regex_search(log1, r, std::regex(R"(teammate claims refused: not_owner (\d+), no_presence (\d+))")));
   CHECK(std::stol(r[1]) > written2 / 2);  // most of the id-2 flood, refused on arrival
   CHECK(std::stol(r[2]) > written99 / 2);
-  std::size_t lines = 0;
-  for (std::size_t at = log1.find("teammate claim(s)"); at != std::string::npos; at = log1.find("teammate claim(s)", at + 1)) {
-    ++lines;
-  }
-  CHECK(lines <= 16);  // a line per reason (not_owner, no_presence, malformed) per 5 s at most
+  CHECK(occurrences(log1, "teammate claim(s)") <= 16);  // a line per reason (not_owner, no_presence, malformed) per 5 s at most
   // robot 5's absurd claims, from the participant that owns id 5: refused as malformed, not credited
   REQUIRE(written5 > 100);
   std::smatch mal;

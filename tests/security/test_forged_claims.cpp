@@ -26,14 +26,7 @@ namespace {
 
 // robot 1 faces the only intruder 6 m away (its follower: it pursues, mode "pursue", down to its standoff);
 // robot 2 stands in a far corner facing the wall (it does not see the intruder)
-const char* kWorld = R"(name: forged_claims
-arena: {size: [16, 12]}
-robots:
-  - {id: 1, start: {x: 4.0, y: 6.0, yaw_deg: 0}}
-  - {id: 2, start: {x: 1.5, y: 10.5, yaw_deg: 135}}
-intruders:
-  - {name: blue, color: [20, 40, 230], start: {x: 10.0, y: 6.0, yaw_deg: 0}, motion: {kind: still}}
-)";
+const std::string kWorld = forgery_world("forged_claims");
 
 struct Robot1Claims {
   explicit Robot1Claims(const picket::wire::Participant& p)
@@ -98,22 +91,8 @@ TEST_CASE("robot: forged teammate claims from a second participant change nothin
   FakeRobot fake2(forger_participant, 2, 0x5eed5eed5eedULL);
   fake2.announce();
 
-  picket_msg_Sighting blue{};
-  picket::wire::assign(blue.intruder, "blue");
-  blue.pixels_left = 4000;
-  blue.pixels_right = 4000;
-  blue.distance_m = 0.6F;
-  blue.bearing_rad = 0.0F;
-  picket_msg_Claim c{};
-  c.mode = picket_msg_MODE_PURSUE;
-  picket::wire::assign(c.target, "blue");
-  c.target_distance_m = 0.6F;
-  c.target_bearing_rad = 0.0F;
-  c.has_pose = true;
-  c.x_m = 9.2;
-  c.y_m = 6.0;
-  c.yaw_rad = 0.0;
-  c.sightings = {1, 1, &blue, false};
+  ForgedPursuit pursuit;
+  picket_msg_Claim& c = pursuit.claim();
   std::uint64_t seq = 0;
   int written = 0;
   const auto until = std::chrono::steady_clock::now() + 10s;
@@ -148,12 +127,7 @@ TEST_CASE("robot: forged teammate claims from a second participant change nothin
   CHECK(claims.refused.frames_not_the_sim == 0);
   const std::string log = read_file(dir + "/robot1.log");
   CHECK_THAT(log, Catch::Contains("teammate claim(s) (not_owner"));
-  std::size_t lines = 0;
-  for (std::size_t at = log.find("teammate claim(s)"); at != std::string::npos;
-       at = log.find("teammate claim(s)", at + 1)) {
-    ++lines;
-  }
-  CHECK(lines <= 8);  // bounded: thousands refused, a line per reason (not_owner, no_presence) per 5 s
+  CHECK(occurrences(log, "teammate claim(s)") <= 8);  // bounded: thousands refused, a line per reason (not_owner, no_presence) per 5 s
   // the genuine robot 2 never refused anything from robot 1's participant: its own counters stay at zero for
   // robot 1 (the forger wrote for 1, 2 and 7; robot 2 refused those, not robot 1's genuine claims)
   robot1.signal(SIGTERM);

@@ -76,17 +76,6 @@ std::size_t file_size(const std::string& path) {
   return ::stat(path.c_str(), &sb) == 0 ? static_cast<std::size_t>(sb.st_size) : 0;
 }
 
-
-struct FleetGuard {
-  std::string runs_dir;
-  ~FleetGuard() {
-    try {
-      run_cli(runs_dir, {"down", "--force"});
-    } catch (...) {
-    }
-  }
-};
-
 }  // namespace
 
 TEST_CASE("picket up --secure: every process has its own identity, add issues one, outsiders see nothing, down "

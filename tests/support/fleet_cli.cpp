@@ -20,6 +20,13 @@ std::pair<int, std::string> run_picket(const std::string& runs_dir, const std::v
   return {st.value_or(-1), read_file(out)};
 }
 
+FleetGuard::~FleetGuard() {
+  try {
+    run_picket(runs_dir, {"down", "--force"});
+  } catch (...) {
+  }
+}
+
 nlohmann::json read_json(const std::string& path) {
   std::ifstream in(path);
   if (!in) return nlohmann::json::object();

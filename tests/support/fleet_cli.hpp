@@ -18,6 +18,12 @@ namespace picket::testing {
 std::pair<int, std::string> run_picket(const std::string& runs_dir, const std::vector<std::string>& args,
                                        std::chrono::seconds timeout = std::chrono::seconds(120),
                                        const std::vector<std::string>& env = {});
+// Brings the fleet under `runs_dir` down (`picket down --force`) when it goes out of scope, however the test
+// ended: no process of a failed test outlives it. Errors on the way down are swallowed (a destructor).
+struct FleetGuard {
+  std::string runs_dir;
+  ~FleetGuard();
+};
 // A JSON file's value; an empty object when the file is missing or half written (read it again).
 nlohmann::json read_json(const std::string& path);
 // The run directory `runs_dir/current` points at; fails the test when there is none.

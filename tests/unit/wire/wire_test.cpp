@@ -173,6 +173,23 @@ TEST_CASE("strings and vectors are borrowed into samples; sequences are viewed a
   frame.color = wire::borrow_seq(std::span<const std::uint8_t>(rgb).subspan(3));
   CHECK(frame.color._length == 3);
   CHECK(wire::view(frame.color)[0] == 4);
+  CHECK(wire::length(frame.color) == 3);
+}
+
+TEST_CASE("a sequence naming elements it has no buffer for views as empty; length says what it claims", "[wire]") {
+  picket_msg_Claim claim{};
+  CHECK(wire::length(claim.sightings) == 0);
+  CHECK(wire::view(claim.sightings).empty());
+  claim.sightings._length = 5;  // what a broken or hostile sample may say
+  claim.sightings._buffer = nullptr;
+  CHECK(wire::length(claim.sightings) == 5);
+  CHECK(wire::view(claim.sightings).empty());  // never a span over nothing
+  picket_msg_Sighting two[2]{};
+  wire::assign(two[1].intruder, "green");
+  claim.sightings = wire::borrow_seq(std::span<const picket_msg_Sighting>(two));
+  CHECK(wire::length(claim.sightings) == 2);
+  REQUIRE(wire::view(claim.sightings).size() == 2);
+  CHECK(wire::view(wire::view(claim.sightings)[1].intruder) == "green");
 }
 
 TEST_CASE("a borrowed sample survives the write: the reader gets every byte", "[wire]") {

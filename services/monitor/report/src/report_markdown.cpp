@@ -514,7 +514,7 @@ std::string report_markdown(const RunSummary& s, const RunMetrics& m, const Repo
        "- follow distance: claims with a target in mode pursue or stop, matched to the truth of the claim's frame.\n"
        "- followed: a robot's newest claim counts while it is at most " << m.config().claim_stale_frames
     << " frames old and the sim calls the robot online.\n"
-       "- latency: each robot's last_latency_ms (sim publish to command receive), one sample per answered "
+       "- latency: each robot's last_latency_ms (the sim's sensor publish to the answer's write, by the write's source time), one sample per answered "
        "frame seen in the truth.\n"
        "- frames dropped: frames published to a robot minus frames it answered, as the sim last reported.\n";
   return o.str();

@@ -1,5 +1,5 @@
 // what the monitor hears, as plain structs: one truth frame, one claim, one event (no DDS in here;
-// main.cpp converts the wire samples into these)
+// wire_convert.cpp converts the wire samples into these)
 #pragma once
 
 #include <cmath>
@@ -53,7 +53,7 @@ struct RobotSample {
   std::uint64_t frames_answered{0};      // frames it answered
   std::uint64_t frames_late{0};          // lockstep frames stepped without its answer
   std::uint64_t last_answered_frame{0};  // the newest frame it answered
-  double last_latency_ms{kNaN};          // publish -> command receive of that answer (NaN before any)
+  double last_latency_ms{kNaN};          // sensor publish -> the answer's write (its source time), NaN before any
   std::uint32_t commands_rejected{0};    // non-finite commands
   std::uint32_t commands_clamped{0};     // commands beyond the wheel limit
   bool watchdog_stopped{false};          // wheels stopped for lack of commands
