@@ -96,7 +96,9 @@ def start_mcap_recorder(run, procs, ros2=False):
         name = f"run-{n}.mcap"
     ns, cfg = dds_config(run, procs, "recorder", "sim")
     argv = [binary("picket-record"), "--out", os.path.join(run, name), "--robots", ",".join(map(str, meta["robots"])),
-            "--meta", f"scenario={meta['scenario_name']},clock={meta['clock']},policy={meta['policy']}"]
+            "--meta", f"scenario={meta['scenario_name']},clock={meta['clock']},policy={meta['policy']}",
+            # its text goes into the file: picket-monitor --replay needs no --scenario then
+            "--scenario", meta["scenario"]]
     if ros2:
         argv.append("--ros2")
     return start_process(run, procs, "mcap" if n == 1 else f"mcap-{n}", argv, "mcap", None, ns, cfg)
@@ -118,8 +120,9 @@ def start_monitor(run, procs):
 
 def start_ros2_bridge(run, procs, ros_domain):
     """picket-ros2-bridge (picket up --ros2): the fleet's sensors and truth as ROS 2 topics in ros_domain"""
-    return start_process(run, procs, "ros2", [binary("picket-ros2-bridge"), "--ros-domain", str(ros_domain)],
-                         "ros2_bridge")
+    # the scenario: the Range's cone and limits and the camera mount on /tf_static are the world's own
+    return start_process(run, procs, "ros2", [binary("picket-ros2-bridge"), "--ros-domain", str(ros_domain),
+                                              "--scenario", procs["meta"]["scenario"]], "ros2_bridge")
 
 
 def wait_ros2_bridging(rec, ids, timeout_s):

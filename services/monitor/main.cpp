@@ -25,7 +25,9 @@ int main(int argc, char** argv) {
   options.plot_script = std::string(PICKET_SOURCE_DIR) + "/scripts/plot_run.py";
   bool no_plots = false;
   CLI::App app{"picket-monitor: watches a picket run and writes metrics.json, report.md, plots and a video"};
-  app.add_option("--scenario", options.scenario_file, "scenario file the sim runs")->required()->check(CLI::ExistingFile);
+  app.add_option("--scenario", options.scenario_file,
+                 "scenario file the sim runs (with --replay: default the one stored in the recording)")
+      ->check(CLI::ExistingFile);
   app.add_option("--out", options.out_dir, "run folder to write into")->required();
   app.add_flag("--video", options.video, "also write a top-down video (topdown.mp4)");
   app.add_option("--duration", options.duration_s, "stop after this much sim time, s (0: when the sim stops)")
@@ -48,6 +50,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   options.plots = !no_plots;
+  if (options.scenario_file.empty() && replay.empty()) {
+    spdlog::error("--scenario is required (only a --replay can take it from the recording)");
+    return 2;
+  }
 
   if (!replay.empty()) {
     if (options.video) spdlog::warn("--video: a replay draws no video (the recording has no renderer state)");

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -36,9 +37,11 @@ std::optional<std::array<std::uint8_t, 16>> guid_of(const McapChannel& c, const 
 
 class Replay {
  public:
-  Replay(const MonitorOptions& options, const std::map<std::uint16_t, std::uint64_t>& last_heard)
+  Replay(const MonitorOptions& options, scenario::Scenario scenario, std::string scenario_label,
+         const std::map<std::uint16_t, std::uint64_t>& last_heard)
       : options_(options),
-        scenario_(scenario::load_scenario(options.scenario_file)),
+        scenario_(std::move(scenario)),
+        scenario_label_(std::move(scenario_label)),
         metrics_(scenario_),
         truth_source_(kSimSilence_s, scenario_.sonar.period_s),
         last_heard_(last_heard) {}
@@ -65,7 +68,7 @@ class Replay {
       ok = false;
     }
     ReportContext ctx;
-    ctx.scenario_file = options_.scenario_file.string();
+    ctx.scenario_file = scenario_label_;
     ctx.end_reason = "replayed from " + file.string();
     ctx.video_note = "no video from a replay";
     ctx.plot_note = "the monitor ran with --no-plots";
@@ -210,6 +213,7 @@ class Replay {
   };
   MonitorOptions options_;
   scenario::Scenario scenario_;
+  std::string scenario_label_;  // the file, or where in the recording its text came from
   RunMetrics metrics_;
   TruthSource truth_source_;
   ClaimOwnership ownership_;
@@ -240,7 +244,25 @@ bool replay_recording(const MonitorOptions& options, const std::filesystem::path
   }
   spdlog::info("replaying {} ({} messages, {} chunks, {} channels) into {}", file.string(), first.messages,
                first.chunks, first.channels.size(), options.out_dir.string());
-  Replay replay(options, last_heard);
+  // the scenario: --scenario when given, else the text picket-record stored (its "picket_scenario" record)
+  scenario::Scenario scenario;
+  std::string label = options.scenario_file.string();
+  if (!options.scenario_file.empty()) {
+    scenario = scenario::load_scenario(options.scenario_file);
+  } else {
+    const auto it = std::find(first.metadata_names.begin(), first.metadata_names.end(), "picket_scenario");
+    const auto* rec = it == first.metadata_names.end() ? nullptr : &first.metadata[static_cast<std::size_t>(it - first.metadata_names.begin())];
+    if (rec == nullptr || !rec->contains("yaml")) {
+      throw std::runtime_error(file.string() + " carries no scenario (recorded without picket-record --scenario): "
+                               "give it with --scenario");
+    }
+    const std::string recorded = rec->contains("file") ? rec->at("file") : std::string("scenario.yaml");
+    // labelled by the file it was read from, so its name (the file's stem when the text names none) is the same
+    scenario = scenario::parse_scenario(rec->at("yaml"), recorded);
+    label = recorded + " (as stored in " + file.string() + ")";
+    spdlog::info("replay: scenario '{}' from the recording ({})", scenario.name, recorded);
+  }
+  Replay replay(options, std::move(scenario), label, last_heard);
   (void)recorder::read_mcap(file, [&](const McapChannel& c, const McapMessage& m) { replay.message(c, m); });
   return replay.finish(file);
 }

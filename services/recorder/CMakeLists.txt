@@ -25,8 +25,8 @@ picket_add_flags(picket_record_catalog)
 
 # the ROS-typed channels (--ros2): picket samples converted as the ROS 2 bridge converts them, ros2msg schemas
 add_library(picket_record_ros2 STATIC src/ros2_topics.cpp)
-target_link_libraries(picket_record_ros2 PUBLIC picket_record_catalog picket_ros2_convert picket_ros2_types
-  picket_scenario)
+target_link_libraries(picket_record_ros2 PUBLIC picket_record_catalog picket_ros2_messages picket_ros2_convert
+  picket_ros2_types picket_scenario)
 picket_add_flags(picket_record_ros2)
 
 add_executable(picket-record src/main.cpp src/recorder.cpp)

@@ -6,10 +6,17 @@ target_include_directories(picket_ros2_convert PUBLIC include)
 target_link_libraries(picket_ros2_convert PUBLIC picket_thesis)
 picket_add_flags(picket_ros2_convert)
 
+# the ROS 2 messages of picket samples (Range, Image, CameraInfo, Odometry, TF, Clock, static TF): built here
+# for the bridge and the recorder alike
+add_library(picket_ros2_messages STATIC src/messages.cpp)
+target_include_directories(picket_ros2_messages PUBLIC include)
+target_link_libraries(picket_ros2_messages PUBLIC picket_ros2_convert picket_ros2_types picket_wire picket_scenario)
+picket_add_flags(picket_ros2_messages)
+
 add_library(picket_ros2_bridge STATIC src/bridge.cpp)
 target_include_directories(picket_ros2_bridge PUBLIC include)
-target_link_libraries(picket_ros2_bridge PUBLIC picket_ros2_convert picket_ros2_types picket_wire picket_scenario
-  spdlog::spdlog)
+target_link_libraries(picket_ros2_bridge PUBLIC picket_ros2_messages picket_ros2_convert picket_ros2_types picket_wire
+  picket_scenario spdlog::spdlog)
 picket_add_flags(picket_ros2_bridge)
 
 add_executable(picket-ros2-bridge main.cpp)

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "picket/ros2_bridge/bridge.hpp"
+#include "picket/scenario/scenario.hpp"
 #include "picket/wire/log.hpp"
 #include "picket/wire/participant.hpp"
 #include "picket/wire/waitset.hpp"
@@ -48,6 +49,10 @@ int main(int argc, char** argv) {
   app.add_option("--cmd-vel-timeout", options.cmd_vel_timeout_s,
                  "wall seconds a Twist stands before the wheels go to zero (default 0.5)")
       ->check(CLI::Range(0.01, kMaxTimeoutS));
+  std::string scenario_file;
+  app.add_option("--scenario", scenario_file, "the scenario the sim runs: its sonar cone and ranges (Range) and camera "
+                                              "mount (/tf_static); default: the scenario defaults")
+      ->check(CLI::ExistingFile);
   app.add_option("--ros-config", config, "Cyclone DDS config (URI) of the ROS-side participant (default: the "
                                          "shipped loopback one without a discovery tag)");
   try {
@@ -62,6 +67,10 @@ int main(int argc, char** argv) {
     options.ros_domain = static_cast<dds_domainid_t>(ros_domain >= 0 ? ros_domain : ros_domain_from_env());
     options.ros_config = config;
     if (drive > 0) options.drive = static_cast<std::uint32_t>(drive);
+    if (!scenario_file.empty()) {
+      const picket::scenario::Scenario sc = picket::scenario::load_scenario(scenario_file);
+      options.sensors = {sc.sonar, sc.camera};
+    }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return rb::kExitUsage;

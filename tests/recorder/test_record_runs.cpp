@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -60,7 +61,8 @@ json upstream_check(const std::string& dir, const std::string& file, bool ros2 =
     // the ROS 2 types' IDL in dependency order, without the preprocessor lines (the omgidl parser has none)
     ros2_idl = dir + "/ros2.idl";
     std::ofstream idl(ros2_idl);
-    for (const char* f : {"builtin_interfaces", "std_msgs", "geometry_msgs", "sensor_msgs", "nav_msgs", "tf2_msgs"}) {
+    for (const char* f :
+         {"builtin_interfaces", "std_msgs", "geometry_msgs", "sensor_msgs", "nav_msgs", "tf2_msgs", "rosgraph_msgs"}) {
       std::istringstream in(read_file(src + "/idl/ros2/" + f + ".idl"));
       for (std::string line; std::getline(in, line);) {
         if (!line.starts_with("#")) idl << line << "\n";
@@ -89,7 +91,8 @@ TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream M
   const std::string dir = sim.dir();
   const std::string mcap = dir + "/run.mcap";
   ChildProcess recorder(
-      {bin_path("picket-record"), "--out", mcap, "--robots", "1,2", "--ros2", "--meta", "scenario=record_test"},
+      {bin_path("picket-record"), "--out", mcap, "--robots", "1,2", "--ros2", "--meta", "scenario=record_test",
+       "--scenario", dir + "/scenario.yaml"},
       dir + "/record.log");
   ChildProcess monitor({bin_path("picket-monitor"), "--scenario", dir + "/scenario.yaml", "--out", dir + "/live",
                         "--no-plots", "--idle-timeout", "60"},
@@ -151,17 +154,27 @@ TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream M
   for (int id : {1, 2}) {
     const std::string n = std::to_string(id);
     CHECK(per_topic["/robot_" + n + "/camera/image_raw"] == per_topic["robot/" + n + "/rgbd"]);
+    CHECK(per_topic["/robot_" + n + "/camera/camera_info"] == per_topic["robot/" + n + "/rgbd"]);
+    CHECK(per_topic["/robot_" + n + "/camera/depth/image_raw"] == per_topic["robot/" + n + "/rgbd"]);
+    CHECK(per_topic["/robot_" + n + "/camera/depth/camera_info"] == per_topic["robot/" + n + "/rgbd"]);
     CHECK(per_topic["/robot_" + n + "/odom"] == per_topic["sim/truth"]);
     for (int k = 0; k < 8; ++k) {
       CHECK(per_topic["/robot_" + n + "/sonar/so" + std::to_string(k)] == per_topic["robot/" + n + "/sonar"]);
     }
   }
   CHECK(per_topic["/tf"] == per_topic["sim/truth"]);
+  CHECK(per_topic["/clock"] == per_topic["sim/truth"]);
+  // one latched static message per robot first seen (both are in the first truth frame: one)
+  CHECK(per_topic["/tf_static"] >= 1);
+  CHECK(per_topic["/tf_static"] <= 2);
+  // the scenario's text is in the file
+  const auto meta = std::find(r.metadata_names.begin(), r.metadata_names.end(), "picket_scenario");
+  REQUIRE(meta != r.metadata_names.end());
+  CHECK(r.metadata[static_cast<std::size_t>(meta - r.metadata_names.begin())].at("yaml") == read_file(dir + "/scenario.yaml"));
   CHECK(yaml.find("name: /robot_1/camera/image_raw\n        type: sensor_msgs/msg/Image") != std::string::npos);
 
-  // the replay: the same numbers as the live monitor
-  ChildProcess replay({bin_path("picket-monitor"), "--scenario", dir + "/scenario.yaml", "--out", dir + "/replay",
-                       "--replay", mcap, "--no-plots"},
+  // the replay, with the scenario stored in the file (no --scenario): the same numbers as the live monitor
+  ChildProcess replay({bin_path("picket-monitor"), "--out", dir + "/replay", "--replay", mcap, "--no-plots"},
                       dir + "/replay.log");
   INFO("replay:\n" << read_file(dir + "/replay.log"));
   const auto pst = replay.wait(120s);
@@ -200,6 +213,15 @@ TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream M
         up["topics"]["robot/1/rgbd"]["sample"]["color.length"]);
   CHECK(up["topics"]["/robot_2/odom"]["sample"]["child_frame_id"] == "robot_2/base_link");
   CHECK(up["topics"]["/tf"]["sample"]["transforms.length"].get<int>() >= 3);  // 2 robots and blue
+  CHECK(up["topics"]["/robot_1/camera/depth/image_raw"]["sample"]["encoding"] == "16UC1");
+  CHECK(up["topics"]["/robot_1/camera/depth/image_raw"]["sample"]["data.length"].get<int>() * 3 ==
+        up["topics"]["/robot_1/camera/image_raw"]["sample"]["data.length"].get<int>() * 2);
+  CHECK(up["topics"]["/robot_1/camera/camera_info"]["sample"]["distortion_model"] == "plumb_bob");
+  CHECK(up["topics"]["/robot_1/camera/camera_info"]["sample"]["k.length"] == 9);
+  CHECK(up["topics"]["/clock"]["messages"] == per_topic["sim/truth"]);
+  // 10 static transforms per robot (8 sonars, camera_link, its optical frame)
+  CHECK(up["topics"]["/tf_static"]["sample"]["transforms.length"].get<int>() >= 10);
+  CHECK(up["topics"]["/tf_static"]["sample"]["transforms.length"].get<int>() % 10 == 0);
 }
 
 TEST_CASE("a recorder whose disk fills up stops with the reason and leaves a readable file", "[record][integration]") {
@@ -263,6 +285,13 @@ TEST_CASE("a recorder killed with SIGKILL leaves a file readable up to its last 
   REQUIRE(pst.has_value());
   CHECK(*pst == 0);
   CHECK(read_json(dir + "/replay/metrics.json")["frames"].get<std::uint64_t>() == truth);
+  // recorded without --scenario: a replay without one says so and fails
+  ChildProcess bare({bin_path("picket-monitor"), "--out", dir + "/bare", "--replay", mcap, "--no-plots"},
+                    dir + "/bare.log");
+  const auto bst = bare.wait(60s);
+  REQUIRE(bst.has_value());
+  CHECK(*bst != 0);
+  CHECK(read_file(dir + "/bare.log").find("carries no scenario") != std::string::npos);
 }
 
 namespace {

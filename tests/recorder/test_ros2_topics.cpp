@@ -1,11 +1,13 @@
 // the ROS-typed channels of a recording: picket samples (serialised as the sim sends them) convert to the
 // ROS 2 messages the bridge publishes, whose CDR is laid out as XCDR1 (checked against bytes built by
 // hand) and decodes back to the values; the ros2msg schemas carry every dependency, once, in the MCAP
-// convention (checked by a small reader of the .msg grammar written here)
+// convention (checked by a small reader of the .msg grammar written here), and are byte for byte the
+// definitions vendored in tests/recorder/ros2msg (ROS 2 Humble's, composed as rosbag2 does: README there)
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -109,8 +111,34 @@ std::set<std::string> used_types(const std::string& text, const std::string& pkg
 
 }  // namespace
 
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const picket::ros2_bridge::SensorModel kDefaults{};
+
+TEST_CASE("ros2msg schemas are the vendored ROS 2 definitions, composed as rosbag2 composes them", "[ros2][record]") {
+  REQUIRE(ros2_types().size() == 6);
+  for (const RecordedType& t : ros2_types()) {
+    std::string file(t.name);
+    for (std::size_t p; (p = file.find('/')) != std::string::npos;) file.replace(p, 1, "__");
+    const std::string path = std::string(PICKET_SOURCE_DIR) + "/tests/recorder/ros2msg/" + file + ".msg";
+    INFO(t.name << " vs " << path);
+    const std::string want = read_text(path);
+    REQUIRE_FALSE(want.empty());
+    CHECK(std::string(t.schema) == want);
+    CHECK(ros2msg_definition(t.name) == want);
+  }
+  // a dependency's own name form works too; an unknown type is an error, not an empty schema
+  CHECK(ros2msg_definition("rosgraph_msgs/Clock") == ros2msg_definition("rosgraph_msgs/msg/Clock"));
+  CHECK_THROWS_AS(ros2msg_definition("sensor_msgs/msg/LaserScan"), std::out_of_range);
+}
+
 TEST_CASE("ros2msg schemas carry every dependency once, in the MCAP convention", "[ros2][record]") {
-  REQUIRE(ros2_types().size() == 4);
+  REQUIRE(ros2_types().size() == 6);
   for (const RecordedType& t : ros2_types()) {
     INFO(t.name);
     CHECK(t.schema_encoding == "ros2msg");
@@ -144,8 +172,11 @@ TEST_CASE("a sonar scan becomes eight sensor_msgs/Range, laid out as XCDR1", "[r
   for (int k = 0; k < 8; ++k) s.range_m[k] = 0.5f + 0.25f * static_cast<float>(k);
   s.range_m[2] = INFINITY;
   const auto cdr = serialize_cdr(picket::wire::TypeSupport<picket_msg_SonarScan>::descriptor(), &s);
-  const picket::scenario::SonarSettings set{};
-  const Ros2Conversion c = to_ros2("picket::msg::SonarScan", cdr, set);
+  picket::ros2_bridge::SensorModel model;
+  model.sonar.cone_half_angle_deg = 10.0;  // the scenario's, not a default
+  const picket::scenario::SonarSettings& set = model.sonar;
+  Ros2Converter conv(model);
+  const Ros2Conversion c = conv.convert("picket::msg::SonarScan", cdr);
   REQUIRE(c.error.empty());
   REQUIRE(c.messages.size() == 8);
   const Ros2Message* m = find(c, "/robot_3/sonar/so1");
@@ -181,9 +212,13 @@ TEST_CASE("a camera frame becomes sensor_msgs/Image rgb8; a malformed one is ref
   f.color = picket::wire::borrow_seq(rgb);
   f.depth_mm = picket::wire::borrow_seq(depth);
   const auto* desc = picket::wire::TypeSupport<picket_msg_RgbdFrame>::descriptor();
-  const Ros2Conversion c = to_ros2("picket::msg::RgbdFrame", serialize_cdr(desc, &f), {});
+  for (std::size_t i = 0; i < depth.size(); ++i) depth[i] = static_cast<std::uint16_t>(1000 + 300 * i);
+  depth[5] = 0;  // no reading
+  f.depth_mm = picket::wire::borrow_seq(depth);
+  Ros2Converter conv(kDefaults);
+  const Ros2Conversion c = conv.convert("picket::msg::RgbdFrame", serialize_cdr(desc, &f));
   REQUIRE(c.error.empty());
-  REQUIRE(c.messages.size() == 1);
+  REQUIRE(c.messages.size() == 4);
   REQUIRE(c.messages[0].topic == "/robot_2/camera/image_raw");
   const auto d = decode<picket::ros2::Image>(c.messages[0]);
   const auto& im = d.as<picket::ros2::Image>();
@@ -196,20 +231,66 @@ TEST_CASE("a camera frame becomes sensor_msgs/Image rgb8; a malformed one is ref
   CHECK(im.step == 12);
   const auto data = picket::wire::view(im.data);
   CHECK(std::vector<std::uint8_t>(data.begin(), data.end()) == rgb);
+  // depth: 16UC1, millimetres as the sim sent them (0 stays 0: REP 118's "no reading")
+  const Ros2Message* dm = find(c, "/robot_2/camera/depth/image_raw");
+  REQUIRE(dm != nullptr);
+  CHECK(dm->type->name == "sensor_msgs/msg/Image");
+  const auto dd = decode<picket::ros2::Image>(*dm);
+  const auto& di = dd.as<picket::ros2::Image>();
+  CHECK(std::string(di.encoding) == "16UC1");
+  CHECK(std::string(di.header.frame_id) == "robot_2/camera_optical_frame");
+  CHECK(di.step == 8);
+  CHECK(di.is_bigendian == 0);  // x86 and arm64 hosts: little-endian, as the bytes are
+  const auto draw = picket::wire::view(di.data);
+  REQUIRE(draw.size() == 2 * depth.size());
+  for (std::size_t i = 0; i < depth.size(); ++i) {
+    CHECK(static_cast<std::uint16_t>(draw[2 * i] | (draw[2 * i + 1] << 8)) == depth[i]);
+  }
+  // CameraInfo on both topics: K and P from the frame's pinhole, R = I, no distortion
+  for (const char* topic : {"/robot_2/camera/camera_info", "/robot_2/camera/depth/camera_info"}) {
+    INFO(topic);
+    const Ros2Message* im2 = find(c, topic);
+    REQUIRE(im2 != nullptr);
+    CHECK(im2->type->name == "sensor_msgs/msg/CameraInfo");
+    const auto ci = decode<picket::ros2::CameraInfo>(*im2);
+    const auto& info = ci.as<picket::ros2::CameraInfo>();
+    CHECK(info.width == 4);
+    CHECK(info.height == 3);
+    CHECK(std::string(info.header.frame_id) == "robot_2/camera_optical_frame");
+    CHECK(std::string(info.distortion_model) == "plumb_bob");
+    CHECK(picket::wire::view(info.d).size() == 5);
+    CHECK(info.k[0] == 3.0);
+    CHECK(info.k[2] == 2.0);
+    CHECK(info.k[4] == 3.0);
+    CHECK(info.k[5] == 1.5);
+    CHECK(info.k[8] == 1.0);
+    CHECK(info.p[3] == 0.0);
+    CHECK(info.p[10] == 1.0);
+    CHECK(info.r[0] == 1.0);
+    CHECK(info.r[4] == 1.0);
+    CHECK(info.header.stamp.nanosec == 16);
+  }
 
   rgb.pop_back();  // one byte short of 4x3 RGB
   f.color = picket::wire::borrow_seq(rgb);
-  const Ros2Conversion bad = to_ros2("picket::msg::RgbdFrame", serialize_cdr(desc, &f), {});
+  const Ros2Conversion bad = conv.convert("picket::msg::RgbdFrame", serialize_cdr(desc, &f));
   CHECK(bad.messages.empty());
-  CHECK_THAT(bad.error, Catch::Contains("35 colour bytes for 4x3"));
+  CHECK_THAT(bad.error, Catch::Contains("35 colour bytes and 12 depths for 4x3"));
+  rgb.push_back(0);
+  depth.pop_back();  // the colour is whole, the depth one short
+  f.color = picket::wire::borrow_seq(rgb);
+  f.depth_mm = picket::wire::borrow_seq(depth);
+  const Ros2Conversion short_depth = conv.convert("picket::msg::RgbdFrame", serialize_cdr(desc, &f));
+  CHECK(short_depth.messages.empty());
+  CHECK_THAT(short_depth.error, Catch::Contains("11 depths"));
   // bytes that are no RgbdFrame at all
   const std::vector<std::uint8_t> junk{0, 1, 0, 0, 9, 9};
-  const Ros2Conversion junked = to_ros2("picket::msg::RgbdFrame", junk, {});
+  const Ros2Conversion junked = conv.convert("picket::msg::RgbdFrame", junk);
   CHECK(junked.messages.empty());
   CHECK_FALSE(junked.error.empty());
   // types without ROS counterparts: nothing, and no error
-  CHECK(to_ros2("picket::msg::Claim", junk, {}).messages.empty());
-  CHECK(to_ros2("picket::msg::Claim", junk, {}).error.empty());
+  CHECK(conv.convert("picket::msg::Claim", junk).messages.empty());
+  CHECK(conv.convert("picket::msg::Claim", junk).error.empty());
 }
 
 TEST_CASE("ground truth becomes an Odometry per robot and one /tf with robots and intruders", "[ros2][record]") {
@@ -235,9 +316,13 @@ TEST_CASE("ground truth becomes an Odometry per robot and one /tf with robots an
   w.scenario = const_cast<char*>("t");
   w.bodies = picket::wire::borrow_seq(bodies);
   const auto cdr = serialize_cdr(picket::wire::TypeSupport<picket_msg_WorldTruth>::descriptor(), &w);
-  const Ros2Conversion c = to_ros2("picket::msg::WorldTruth", cdr, {});
+  picket::ros2_bridge::SensorModel model;
+  model.camera.mount_height_m = 0.5;  // the scenario's camera mount, not the default
+  Ros2Converter conv(model);
+  const Ros2Conversion c = conv.convert("picket::msg::WorldTruth", cdr);
   REQUIRE(c.error.empty());
-  REQUIRE(c.messages.size() == 2);
+  // odometry for robot 1, /tf, /clock, and /tf_static for the robot seen first
+  REQUIRE(c.messages.size() == 4);
   const Ros2Message* odom = find(c, "/robot_1/odom");
   REQUIRE(odom != nullptr);
   const auto d = decode<picket::ros2::Odometry>(*odom);
@@ -259,4 +344,54 @@ TEST_CASE("ground truth becomes an Odometry per robot and one /tf with robots an
   CHECK(std::string(tfs[0].child_frame_id) == "robot_1/base_link");
   CHECK(std::string(tfs[1].child_frame_id) == "blue/base_link");
   CHECK(tfs[1].transform.translation.x == 2.0);
+  // the clock: the frame's sim time
+  const Ros2Message* clk = find(c, "/clock");
+  REQUIRE(clk != nullptr);
+  CHECK(clk->type->name == "rosgraph_msgs/msg/Clock");
+  const auto k = decode<picket::ros2::Clock>(*clk);
+  CHECK(k.as<picket::ros2::Clock>().clock.sec == 0);
+  CHECK(k.as<picket::ros2::Clock>().clock.nanosec == 64'000'000);
+  // /tf_static: robot 1's eight sonars at their mounts, its camera at the scenario's mount height and the
+  // optical frame turned so its z looks along base_link's x
+  const Ros2Message* st = find(c, "/tf_static");
+  REQUIRE(st != nullptr);
+  const auto sd = decode<picket::ros2::TFMessage>(*st);
+  const auto stf = picket::wire::view(sd.as<picket::ros2::TFMessage>().transforms);
+  REQUIRE(stf.size() == 10);
+  for (std::size_t i = 0; i < 8; ++i) {
+    INFO("sonar " << i);
+    const auto& m = picket::scenario::kPioneerSonars[i];
+    CHECK(std::string(stf[i].header.frame_id) == "robot_1/base_link");
+    CHECK(std::string(stf[i].child_frame_id) == "robot_1/so" + std::to_string(i));
+    CHECK(stf[i].transform.translation.x == m.x_m);
+    CHECK(stf[i].transform.translation.y == m.y_m);
+    CHECK(stf[i].transform.translation.z == picket::scenario::kSonarHeight_m);
+    CHECK(2.0 * std::atan2(stf[i].transform.rotation.z, stf[i].transform.rotation.w) == Approx(m.angle_deg * M_PI / 180.0));
+  }
+  CHECK(std::string(stf[8].child_frame_id) == "robot_1/camera_link");
+  CHECK(stf[8].transform.translation.z == 0.5);
+  CHECK(stf[8].transform.translation.x == model.camera.mount_forward_m);
+  CHECK(std::string(stf[9].header.frame_id) == "robot_1/camera_link");
+  CHECK(std::string(stf[9].child_frame_id) == "robot_1/camera_optical_frame");
+  {
+    // rotate the optical z axis (0, 0, 1) by q: it must come out as camera_link's x (forward), the optical
+    // x (right) as -y, the optical y (down) as -z
+    const auto& q = stf[9].transform.rotation;
+    auto rotate = [&](double vx, double vy, double vz) {
+      // v' = v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z)
+      const double cx = q.y * vz - q.z * vy, cy = q.z * vx - q.x * vz, cz = q.x * vy - q.y * vx;
+      const double ccx = q.y * cz - q.z * cy, ccy = q.z * cx - q.x * cz, ccz = q.x * cy - q.y * cx;
+      return std::array<double, 3>{vx + 2 * (q.w * cx + ccx), vy + 2 * (q.w * cy + ccy), vz + 2 * (q.w * cz + ccz)};
+    };
+    const auto z = rotate(0, 0, 1);
+    const auto x = rotate(1, 0, 0);
+    const auto y = rotate(0, 1, 0);
+    CHECK(z[0] == Approx(1.0));
+    CHECK(x[1] == Approx(-1.0));
+    CHECK(y[2] == Approx(-1.0));
+  }
+  // the same robots again: nothing new is latched
+  const Ros2Conversion again = conv.convert("picket::msg::WorldTruth", cdr);
+  CHECK(find(again, "/tf_static") == nullptr);
+  CHECK(again.messages.size() == 3);
 }

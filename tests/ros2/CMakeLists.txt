@@ -2,6 +2,13 @@
 # receiving its images and ranges and driving a robot through cmd_vel (integration)
 picket_add_test(NAME test_ros2_convert SOURCES convert_test.cpp LIBS picket_ros2_convert)
 
+# scripts/bench_ros2's probe: what the bridge adds for a subscriber (both sides of a running bridge, one clock)
+add_executable(bench_ros2_latency bench_ros2_latency.cpp)
+target_link_libraries(bench_ros2_latency PRIVATE picket_ros2_types picket_wire)
+target_compile_definitions(bench_ros2_latency PRIVATE
+  PICKET_ROS2_CONFIG_PATH="${PROJECT_SOURCE_DIR}/idl/ros2/cyclonedds-ros2-loopback.xml")
+picket_add_flags(bench_ros2_latency)
+
 # the ROS-side peer: Fast DDS (Debian libfastrtps-dev, scripts/setup installs it). Without it the suite
 # fails here, it does not skip: the bridge is only checked by a DDS that is not Cyclone
 find_package(fastrtps QUIET)

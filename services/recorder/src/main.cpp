@@ -9,8 +9,11 @@
 
 #include <algorithm>
 #include <exception>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
+#include "picket/scenario/scenario.hpp"
 #include "picket/wire/log.hpp"
 #include "picket/wire/waitset.hpp"
 #include "recorder.hpp"
@@ -35,6 +38,11 @@ int main(int argc, char** argv) {
   app.add_flag("--ros2", options.ros2,
                "also write ROS-typed channels (sensor_msgs/Image, Range, nav_msgs/Odometry, /tf; ros2msg schemas, "
                "XCDR1) converted from the picket samples recorded");
+  std::string scenario_file;
+  app.add_option("--scenario", scenario_file,
+                 "the scenario the sim runs: its text is stored in the file (picket-monitor --replay then needs no "
+                 "--scenario), its sonar and camera settings go into the ROS-typed messages")
+      ->check(CLI::ExistingFile);
   app.add_option("--meta", meta, "key=value[,key=value...] for the file's picket_run metadata record");
   try {
     app.parse(argc, argv);
@@ -69,6 +77,25 @@ int main(int argc, char** argv) {
   if (options.out.has_parent_path() && !std::filesystem::is_directory(options.out.parent_path())) {
     spdlog::error("--out {}: no such directory", options.out.string());
     return 2;
+  }
+  if (!scenario_file.empty()) {
+    // checked as the sim checks it: a file the replay could not load is refused now, not found out later
+    std::ifstream in(scenario_file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in || text.str().empty()) {
+      spdlog::error("--scenario {}: cannot read it", scenario_file);
+      return 2;
+    }
+    try {
+      const picket::scenario::Scenario sc = picket::scenario::parse_scenario(text.str(), scenario_file);
+      options.sensors = {sc.sonar, sc.camera};
+    } catch (const std::exception& e) {
+      spdlog::error("--scenario: {}", e.what());
+      return 2;
+    }
+    options.scenario_file = scenario_file;
+    options.scenario_text = text.str();
   }
   picket::wire::ensure_loopback_config();
   try {

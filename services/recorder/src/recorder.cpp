@@ -8,7 +8,6 @@
 #include <fstream>
 
 #include "picket/wire/error.hpp"
-#include "ros2_topics.hpp"
 
 namespace picket::recorder {
 namespace {
@@ -66,6 +65,10 @@ Recorder::Recorder(RecorderOptions options, wire::ShutdownSignal& shutdown)
       last_progress_(Clock::now()) {
   shutdown_.attach(participant_.handle(), waitset_.handle());
   if (!options_.run_metadata.empty()) writer_.add_metadata("picket_run", options_.run_metadata);
+  if (!options_.scenario_text.empty()) {
+    writer_.add_metadata(kScenarioMetadata, {{"file", options_.scenario_file}, {"yaml", options_.scenario_text}});
+  }
+  if (options_.ros2) ros2_ = std::make_unique<Ros2Converter>(options_.sensors);
   for (const TopicSpec& t : fleet_topics()) add_stream(t);
   presence_ = std::make_unique<wire::Reader<picket_msg_RobotPresence>>(
       participant_, std::string(wire::kFleetRobotsTopic), wire::Profile::kPresence);
@@ -230,8 +233,7 @@ std::size_t Recorder::drain(Stream& s) {
 
 void Recorder::write_ros2(const Stream& s, dds_instance_handle_t writer, std::uint64_t log_ns,
                           std::uint64_t publish_ns, std::span<const std::uint8_t> cdr) {
-  static const scenario::SonarSettings kSonar{};  // the bridge's too: the recorder reads no scenario
-  const Ros2Conversion conv = to_ros2(s.spec.type->name, cdr, kSonar);
+  const Ros2Conversion conv = ros2_->convert(s.spec.type->name, cdr);
   if (!conv.error.empty()) {
     if (++ros2_refused_ == 1 || ros2_refused_ % 1000 == 0) {
       spdlog::warn("{} samples recorded but not converted to ROS 2 types (newest on {}: {})", ros2_refused_,

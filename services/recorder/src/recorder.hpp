@@ -20,6 +20,7 @@
 #include "picket/recorder/mcap_writer.hpp"
 #include "picket/wire/participant.hpp"
 #include "picket/wire/waitset.hpp"
+#include "ros2_topics.hpp"
 #include "topic_catalog.hpp"
 
 namespace picket::recorder {
@@ -33,7 +34,15 @@ struct RecorderOptions {
   double progress_s{5.0};
   std::map<std::string, std::string> run_metadata;  // the MCAP Metadata record "picket_run"
   bool ros2{false};  // also the ROS-typed channels, converted from what is recorded (ros2_topics.hpp)
+  // the scenario the sim runs (--scenario): its text goes into the MCAP Metadata record "picket_scenario"
+  // (a replay needs no --scenario then); its sonar and camera settings into the ROS-typed messages
+  std::string scenario_file;
+  std::string scenario_text;
+  ros2_bridge::SensorModel sensors;
 };
+
+// the Metadata record that carries the scenario: keys "file" (the path it was read from) and "yaml" (its text)
+inline constexpr const char* kScenarioMetadata = "picket_scenario";
 
 // per topic, what was recorded (for the progress line and rosbag2's metadata.yaml)
 struct TopicCount {
@@ -86,6 +95,7 @@ class Recorder {
   // ROS-typed channels: one per (ROS topic, picket writer it was converted from), sequence per ROS topic
   std::map<std::pair<std::string, dds_instance_handle_t>, std::uint16_t> ros2_channels_;
   std::map<std::string, std::uint32_t> ros2_sequence_;
+  std::unique_ptr<Ros2Converter> ros2_;  // with --ros2
   std::uint64_t ros2_refused_{0};  // picket samples that did not convert (malformed): recorded, not converted
   std::uint64_t invalid_{0};  // dispose/unregister notices (no data): not recorded
   std::chrono::steady_clock::time_point started_;

@@ -17,6 +17,7 @@
 
 #include "picket/ros2/types.hpp"
 #include "picket/ros2_bridge/convert.hpp"
+#include "picket/ros2_bridge/messages.hpp"
 #include "picket/scenario/scenario.hpp"
 #include "picket/wire/participant.hpp"
 #include "picket/wire/sample.hpp"
@@ -25,16 +26,8 @@ namespace picket::ros2_bridge {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-constexpr std::size_t kSonars = 8;
-// the frame names the bridge publishes in
-constexpr std::string_view kWorldFrame = "world";
-constexpr std::string_view kBaseFrame = "base_link";
-constexpr std::string_view kCameraFrame = "camera_optical_frame";
 // what a picket-robot-like process announces as its "policy" on fleet/robots when the bridge drives it
 constexpr const char* kDrivePolicy = "ros2-cmd_vel";
-// the distortion model of an ideal pinhole (all five coefficients zero)
-constexpr const char* kDistortionModel = "plumb_bob";
-const std::array<double, 5> kNoDistortion{};
 // ROS-side writers keep only the newest sample of a topic: a slow subscriber gets the newest, never a
 // backlog; tf carries every robot in one message per truth frame
 constexpr std::int32_t kRosDepth = 1;
@@ -56,6 +49,13 @@ wire::Qos ros_writer_qos() {
   dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, kRosDepth);
   return q;
 }
+// /tf_static as tf2's static broadcaster offers it: reliable, transient-local, keep-last-1 (its one message
+// holds every static transform), so a listener that starts later still gets it
+wire::Qos ros_static_qos() {
+  wire::Qos q = ros_writer_qos();
+  dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+  return q;
+}
 // cmd_vel's reader: best effort, so it matches every publisher (a reliable reader never sees a best-effort
 // writer, as teleop tools set up with sensor-data QoS are); newest Twist wins
 wire::Qos ros_cmd_vel_qos() {
@@ -70,8 +70,8 @@ wire::Qos ros_cmd_vel_qos() {
 template <class T>
 class RosWriter : public wire::Entity {
  public:
-  RosWriter(dds_entity_t participant, const std::string& topic) : name_(topic) {
-    const wire::Qos qos = ros_writer_qos();
+  RosWriter(dds_entity_t participant, const std::string& topic, bool latched = false) : name_(topic) {
+    const wire::Qos qos = latched ? ros_static_qos() : ros_writer_qos();
     topic_ = wire::Entity(wire::check(
         dds_create_topic(participant, wire::TypeSupport<T>::descriptor(), topic.c_str(), qos.get(), nullptr),
         "dds_create_topic", topic));
@@ -96,21 +96,10 @@ class RosWriter : public wire::Entity {
   std::uint64_t failed_{0};
 };
 
-ros2::Header header(std::int64_t t_ns, const std::string& frame) {
-  const Stamp s = stamp_from_ns(t_ns);
-  ros2::Header h{};
-  h.stamp.sec = s.sec;
-  h.stamp.nanosec = s.nanosec;
-  h.frame_id = wire::borrow(frame);
-  return h;
-}
-
 // one robot's readers on the fleet side and writers on the ROS side
 struct RobotBridge {
   RobotBridge(const wire::Participant& fleet, dds_entity_t ros, std::uint32_t robot_id)
       : id(robot_id),
-        base_frame(robot_name(id, kBaseFrame)),
-        camera_frame(robot_name(id, kCameraFrame)),
         sonar(fleet, wire::sonar_topic(id), wire::Profile::kSensor),
         rgbd(fleet, wire::rgbd_topic(id), wire::Profile::kSensor),
         image(ros, dds_topic(robot_name(id, "camera/image_raw"))),
@@ -119,7 +108,6 @@ struct RobotBridge {
         depth_info(ros, dds_topic(robot_name(id, "camera/depth/camera_info"))),
         odom(ros, dds_topic(robot_name(id, "odom"))) {
     for (std::size_t i = 0; i < kSonars; ++i) {
-      sonar_frames.push_back(robot_name(id, sonar_name(i)));
       ranges.push_back(std::make_unique<RosWriter<ros2::Range>>(ros, dds_topic(robot_name(id, "sonar/" + sonar_name(i)))));
     }
   }
@@ -130,9 +118,6 @@ struct RobotBridge {
   }
 
   std::uint32_t id;
-  std::string base_frame;
-  std::string camera_frame;
-  std::vector<std::string> sonar_frames;
   wire::Reader<picket_msg_SonarScan> sonar;
   wire::Reader<picket_msg_RgbdFrame> rgbd;
   std::vector<std::unique_ptr<RosWriter<ros2::Range>>> ranges;
@@ -182,7 +167,9 @@ struct Bridge::Impl {
         truth(fleet, std::string(wire::kSimTruthTopic), wire::Profile::kTruth),
         events(fleet, std::string(wire::kSimEventsTopic), wire::Profile::kEvent),
         tf(ros.handle(), dds_topic("tf")),
-        clock(ros.handle(), dds_topic("clock")) {
+        tf_static(ros.handle(), dds_topic("tf_static"), true),
+        clock(ros.handle(), dds_topic("clock")),
+        statics(options.sensors) {
     truth.attach_to(waitset.handle());
     events.attach_to(waitset.handle());
     shutdown.attach(fleet.handle(), waitset.handle());
@@ -212,6 +199,9 @@ struct Bridge::Impl {
     auto r = std::make_unique<RobotBridge>(fleet, ros.handle(), id);
     r->sonar.attach_to(waitset.handle());
     r->rgbd.attach_to(waitset.handle());
+    // its sensors' poses on /tf_static: the latched message grows by this robot's transforms
+    statics.add_robot(id, last_sim_ns);
+    tf_static.write(statics.message());
     spdlog::info("robot {}: bridging to rt/{}/...", id, robot_name(id, "").substr(0, robot_name(id, "").size() - 1));
     return *robots.emplace(id, std::move(r)).first->second;
   }
@@ -267,46 +257,12 @@ struct Bridge::Impl {
     }
     if (!newest) return;
     const picket_msg_WorldTruth& w = samples[*newest];
+    last_sim_ns = w.sim_time_ns;
     for (const picket_msg_RobotTruth& r : wire::view(w.robots)) robot(r.robot_id);
-    std::vector<std::string> child_frames;
-    std::vector<ros2::TransformStamped> tfs;
-    const auto bodies = wire::view(w.bodies);
-    child_frames.reserve(bodies.size());
-    tfs.reserve(bodies.size());
-    const std::string world_frame(kWorldFrame);
-    for (const picket_msg_BodyTruth& b : bodies) {
-      if (b.kind != picket_msg_BODY_ROBOT && b.kind != picket_msg_BODY_INTRUDER) continue;
-      if (!std::isfinite(b.x_m) || !std::isfinite(b.y_m) || !std::isfinite(b.yaw_rad)) continue;
-      const Quat q = yaw_quaternion(b.yaw_rad);
-      child_frames.push_back(b.kind == picket_msg_BODY_ROBOT ? robot_name(b.robot_id, kBaseFrame)
-                                                              : std::string(wire::view(b.name)) + "/" +
-                                                                    std::string(kBaseFrame));
-      ros2::TransformStamped t{};
-      t.header = header(w.sim_time_ns, world_frame);
-      t.transform.translation = {b.x_m, b.y_m, 0.0};
-      t.transform.rotation = {q.x, q.y, q.z, q.w};
-      tfs.push_back(t);
-      if (b.kind != picket_msg_BODY_ROBOT) continue;
-      RobotBridge& rb = robot(b.robot_id);
-      ros2::Odometry o{};
-      o.header = header(w.sim_time_ns, world_frame);
-      o.child_frame_id = wire::borrow(rb.base_frame);
-      o.pose.pose.position = {b.x_m, b.y_m, 0.0};
-      o.pose.pose.orientation = {q.x, q.y, q.z, q.w};
-      const BodyVelocity v = body_velocity(b.vx_m_s, b.vy_m_s, b.yaw_rad);
-      o.twist.twist.linear = {v.forward_m_s, v.left_m_s, 0.0};
-      o.twist.twist.angular = {0.0, 0.0, b.yaw_rate_rad_s};
-      rb.odom.write(o);  // ground truth: covariances stay zero
-    }
-    for (std::size_t i = 0; i < tfs.size(); ++i) tfs[i].child_frame_id = wire::borrow(child_frames[i]);
-    ros2::TFMessage m{};
-    m.transforms = wire::borrow_seq(std::span<const ros2::TransformStamped>(tfs.data(), tfs.size()));
-    if (!tfs.empty()) tf.write(m);
-    ros2::Clock c{};
-    const Stamp s = stamp_from_ns(w.sim_time_ns);
-    c.clock.sec = s.sec;
-    c.clock.nanosec = s.nanosec;
-    clock.write(c);
+    const TruthMessages m(w);
+    for (const TruthMessages::RobotOdometry& o : m.odometry) robot(o.robot_id).odom.write(o.odom);
+    if (m.has_tf()) tf.write(m.tf);
+    clock.write(m.clock);
   }
 
   // ---- sensors
@@ -316,16 +272,8 @@ struct Bridge::Impl {
       if (!samples.info(i).valid_data || !from_sim(rb.sonar, samples.info(i))) continue;
       const picket_msg_SonarScan& s = samples[i];
       if (options.drive && rb.id == *options.drive) answer(s.frame);
-      for (std::size_t k = 0; k < kSonars; ++k) {
-        ros2::Range r{};
-        r.header = header(s.sim_time_ns, rb.sonar_frames[k]);
-        r.radiation_type = sensor_msgs_msg_Range_Constants_ULTRASOUND;
-        r.field_of_view = static_cast<float>(2.0 * sonar_settings.cone_half_angle_deg * M_PI / 180.0);
-        r.min_range = static_cast<float>(sonar_settings.min_range_m);
-        r.max_range = static_cast<float>(sonar_settings.max_range_m);
-        r.range = ros_range(s.range_m[k]);
-        rb.ranges[k]->write(r);
-      }
+      const SonarMessages m(s, options.sensors.sonar);
+      for (std::size_t k = 0; k < kSonars; ++k) rb.ranges[k]->write(m.ranges[k]);
       ++rb.scans;
     }
   }
@@ -334,49 +282,15 @@ struct Bridge::Impl {
     auto samples = rb.rgbd.take();
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (!samples.info(i).valid_data || !from_sim(rb.rgbd, samples.info(i))) continue;
-      const picket_msg_RgbdFrame& f = samples[i];
-      const Pinhole p{f.intrinsics.width_px, f.intrinsics.height_px, f.intrinsics.fx_px,
-                      f.intrinsics.fy_px,    f.intrinsics.cx_px,     f.intrinsics.cy_px};
-      const std::size_t n = static_cast<std::size_t>(p.width_px) * p.height_px;
-      const auto rgb = wire::view(f.color);
-      const auto depth_mm = wire::view(f.depth_mm);
-      if (!valid_pinhole(p) || rgb.size() != 3 * n || depth_mm.size() != n) {
-        ++rb.malformed;
+      const CameraMessages m(samples[i]);
+      if (!m.ok()) {
+        if (++rb.malformed == 1) spdlog::warn("not published: {}", m.error());
         continue;
       }
-      ros2::CameraInfo ci{};
-      ci.header = header(f.sim_time_ns, rb.camera_frame);
-      ci.height = p.height_px;
-      ci.width = p.width_px;
-      ci.distortion_model = const_cast<char*>(kDistortionModel);  // only read by dds_write
-      ci.d = wire::borrow_seq(std::span<const double>(kNoDistortion.data(), kNoDistortion.size()));
-      const auto k = camera_k(p);
-      const auto r = identity_r();
-      const auto pr = camera_p(p);
-      std::copy(k.begin(), k.end(), ci.k);
-      std::copy(r.begin(), r.end(), ci.r);
-      std::copy(pr.begin(), pr.end(), ci.p);
-      ros2::Image im{};
-      im.header = ci.header;
-      im.height = p.height_px;
-      im.width = p.width_px;
-      im.encoding = const_cast<char*>("rgb8");
-      im.is_bigendian = 0;
-      im.step = 3 * p.width_px;
-      im.data = wire::borrow_seq(rgb);
-      rb.image.write(im);
-      rb.info.write(ci);
-      // 16UC1 in millimetres, 0 = no reading (REP 118): picket's depth buffer as it is, in host byte order
-      ros2::Image d{};
-      d.header = ci.header;
-      d.height = p.height_px;
-      d.width = p.width_px;
-      d.encoding = const_cast<char*>("16UC1");
-      d.is_bigendian = std::endian::native == std::endian::big ? 1 : 0;
-      d.step = 2 * p.width_px;
-      d.data = wire::BorrowedSeq<std::uint8_t>(reinterpret_cast<const std::uint8_t*>(depth_mm.data()), 2 * n);
-      rb.depth.write(d);
-      rb.depth_info.write(ci);
+      rb.image.write(m.color);
+      rb.info.write(m.info);
+      rb.depth.write(m.depth);
+      rb.depth_info.write(m.info);
       ++rb.frames;
     }
   }
@@ -498,7 +412,7 @@ struct Bridge::Impl {
   void report(bool final_line) {
     if (!final_line && wall_s() - reported_s < options.report_period_s) return;
     reported_s = wall_s();
-    std::uint64_t scans = 0, frames = 0, failed = tf.failed() + clock.failed(), malformed = 0;
+    std::uint64_t scans = 0, frames = 0, failed = tf.failed() + tf_static.failed() + clock.failed(), malformed = 0;
     for (const auto& [id, r] : robots) {
       scans += r->scans;
       frames += r->frames;
@@ -555,10 +469,12 @@ struct Bridge::Impl {
   wire::Reader<picket_msg_WorldTruth> truth;
   wire::Reader<picket_msg_SimEvent> events;
   RosWriter<ros2::TFMessage> tf;
+  RosWriter<ros2::TFMessage> tf_static;
   RosWriter<ros2::Clock> clock;
+  StaticTransforms statics;
+  std::int64_t last_sim_ns{0};  // the newest truth frame's sim time (stamps the static transforms)
   std::map<std::uint32_t, std::unique_ptr<RobotBridge>> robots;
   std::optional<wire::Guid> sim;
-  const scenario::SonarSettings sonar_settings{};
   std::array<std::uint64_t, kFleetRefusalCount> fleet_refused{};
   double refusal_logged_s{-1e300};
   // driving

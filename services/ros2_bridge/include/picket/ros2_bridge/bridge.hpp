@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "picket/ros2_bridge/messages.hpp"
 #include "picket/wire/waitset.hpp"
 
 namespace picket::ros2_bridge {
@@ -24,6 +25,7 @@ struct BridgeOptions {
   double cmd_vel_timeout_s{0.5};           // wall seconds a Twist stands before the wheels go to zero
   double startup_check_s{0.2};             // how long to look for a live owner of the driven id
   double report_period_s{5.0};             // wall seconds between summary lines
+  SensorModel sensors;                     // the sonar's cone and ranges, the camera's mount (--scenario)
 };
 
 // exit statuses (as picket-robot's where they mean the same)

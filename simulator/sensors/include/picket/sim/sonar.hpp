@@ -2,6 +2,7 @@
 // a ray echoes only from a surface it meets within max_incidence_deg of the normal
 #pragma once
 
+#include <picket/scenario/pioneer.hpp>
 #include <picket/scenario/scenario.hpp>
 #include <picket/sim/ode_handles.hpp>
 #include <picket/sim/random.hpp>
@@ -20,24 +21,10 @@ inline constexpr std::size_t kSonarCount = 8;
 // one reading per sonar, so0..so7, in metres; +inf = no echo within range
 using SonarScan = std::array<double, kSonarCount>;
 
-// where a sonar sits on the robot (robot frame: x forward, y left, origin mid-axle)
-struct SonarMount {
-  double x_m;        // position
-  double y_m;        // position
-  double angle_deg;  // beam axis, counter-clockwise from forward
-};
-
-// SEED.md: so0 on the left side (+90 deg) round the front to so7 on the right side (-90 deg)
-inline constexpr std::array<SonarMount, kSonarCount> kPioneerSonars{{{0.061, 0.140, 90.0},
-                                                                     {0.110, 0.121, 50.0},
-                                                                     {0.146, 0.079, 30.0},
-                                                                     {0.164, 0.028, 10.0},
-                                                                     {0.164, -0.028, -10.0},
-                                                                     {0.146, -0.079, -30.0},
-                                                                     {0.110, -0.121, -50.0},
-                                                                     {0.061, -0.140, -90.0}}};
-// the sonar ring's height above the floor (SEED.md)
-inline constexpr double kSonarHeight_m = 0.11;
+// where the sonars sit on the robot: the scenario library's table (the ROS 2 bridge publishes the same)
+using scenario::SonarMount;
+using scenario::kPioneerSonars;
+using scenario::kSonarHeight_m;
 
 // Angular offsets of a cone's rays: `rays` spread evenly over +-half_angle (one ray: on the axis).
 std::vector<double> cone_ray_offsets_rad(int rays, double half_angle_deg);
