@@ -2,12 +2,13 @@
 // every chunk decompressed by fzstd, CRCs validated) and its indexed reader (summary, chunk indexes,
 // message indexes), and decodes every message's CDR against its channel's embedded omgidl schema with
 // @foxglove/omgidl-parser + @foxglove/omgidl-serialization (what Foxglove uses).
-// ROS-typed channels (schema encoding ros2msg): no ros2msg parser is vendored (@foxglove/rosmsg and
-// @foxglove/rosmsg2-serialization are not in tests/third_party/npm), so with --ros2-idl FILE their CDR is
-// decoded by the same omgidl decoder against the ROS 2 types' IDL (idl/ros2, concatenated without the
-// preprocessor lines), by the DDS name ROS puts on the wire (sensor_msgs/msg/Image ->
-// sensor_msgs::msg::dds_::Image_); the ros2msg text itself is checked by our own tests only. Without
-// --ros2-idl a ros2msg channel is a failure.
+// ROS-typed channels (schema encoding ros2msg): decoded by the schema text in the file with Foxglove's ROS
+// packages (@foxglove/rosmsg parses the concatenated .msg definition, @foxglove/rosmsg2-serialization reads
+// the ROS 2 CDR by it), what Foxglove does with a rosbag2 MCAP. With --ros2-idl FILE every such message is
+// decoded a second time by the omgidl decoder against the ROS 2 types' IDL (idl/ros2, concatenated without
+// the preprocessor lines; the DDS name ROS puts on the wire: sensor_msgs/msg/Image ->
+// sensor_msgs::msg::dds_::Image_) and both results must be equal: the ros2msg text and the IDL the bridge
+// publishes describe the same bytes.
 // Usage: node mcap_check.cjs [--no-decode] [--ros2-idl FILE] NODE_MODULES_DIR FILE.mcap. Prints one JSON object; exit 0 only when every
 // message was read both ways and decoded. Any failure to load a module is a failure (exit 2), not a skip.
 "use strict";
@@ -30,15 +31,22 @@ for (let i = 0; i < args.length; ++i) {
 }
 const [modules, file] = rest;
 if (!modules || !file) fail(2, "usage: node mcap_check.cjs NODE_MODULES_DIR FILE.mcap");
-let mcap, fzstd, omgidlParser, omgidlSer;
+let mcap, fzstd, omgidlParser, omgidlSer, rosmsg, rosmsg2Ser;
 try {
   mcap = require(path.join(modules, "@mcap/core"));
   fzstd = require(path.join(modules, "fzstd"));
   omgidlParser = require(path.join(modules, "@foxglove/omgidl-parser"));
   omgidlSer = require(path.join(modules, "@foxglove/omgidl-serialization"));
+  rosmsg = require(path.join(modules, "@foxglove/rosmsg"));
+  rosmsg2Ser = require(path.join(modules, "@foxglove/rosmsg2-serialization"));
 } catch (e) {
   fail(2, "cannot load the upstream readers: " + e.message);
 }
+
+// one decoded message as comparable text (typed arrays as arrays, 64-bit integers as numbers, inf/NaN named)
+const normalized = (msg) =>
+  JSON.stringify(msg, (k, v) =>
+    ArrayBuffer.isView(v) ? Array.from(v) : typeof v === "bigint" ? Number(v) : typeof v === "number" && !isFinite(v) ? String(v) : v);
 
 const decompressHandlers = {
   zstd: (buffer, size) => fzstd.decompress(buffer, new Uint8Array(Number(size))),
@@ -58,6 +66,7 @@ async function main() {
   let dataEnd = null;
   let decoded = 0;
   let decodedRos2 = 0;
+  let decodedRos2ByIdl = 0;
   let ros2Defs = null;
   let rec;
   while ((rec = stream.nextRecord()) !== undefined) {
@@ -79,12 +88,15 @@ async function main() {
           const schema = schemas.get(ch.schemaId);
           if (!schema) throw new Error(`channel ${ch.topic} has no schema`);
           if (schema.encoding === "ros2msg" && ch.messageEncoding === "cdr") {
-            if (ros2Idl === null) throw new Error(`channel ${ch.topic}: ros2msg schema and no --ros2-idl (no ros2msg parser vendored)`);
-            if (ros2Defs === null) ros2Defs = omgidlParser.parseIDL(fs.readFileSync(ros2Idl, "utf8"));
             const parts = schema.name.split("/");
             if (parts.length !== 3 || parts[1] !== "msg") throw new Error(`channel ${ch.topic}: schema name ${schema.name} is not pkg/msg/Type`);
-            dec = new omgidlSer.MessageReader(`${parts[0]}::msg::dds_::${parts[2]}_`, ros2Defs);
+            const text = new TextDecoder().decode(schema.data);
+            dec = new rosmsg2Ser.MessageReader(rosmsg.parse(text, { ros2: true }));
             dec.ros2 = true;
+            if (ros2Idl !== null) {
+              if (ros2Defs === null) ros2Defs = omgidlParser.parseIDL(fs.readFileSync(ros2Idl, "utf8"));
+              dec.byIdl = new omgidlSer.MessageReader(`${parts[0]}::msg::dds_::${parts[2]}_`, ros2Defs);
+            }
           } else if (schema.encoding !== "omgidl" || ch.messageEncoding !== "cdr") {
             throw new Error(`channel ${ch.topic}: schema ${schema.encoding} / messages ${ch.messageEncoding}, expected omgidl / cdr`);
           } else {
@@ -109,6 +121,14 @@ async function main() {
         }
         decoded += 1;
         if (dec.ros2) decodedRos2 += 1;
+        if (dec.byIdl) {
+          const again = normalized(dec.byIdl.readMessage(rec.data));
+          if (again !== normalized(msg)) {
+            throw new Error(`${ch.topic}: the ros2msg schema and the IDL decode message ${rec.sequence} differently:\n` +
+                            normalized(msg).slice(0, 400) + "\n" + again.slice(0, 400));
+          }
+          decodedRos2ByIdl += 1;
+        }
         streamed += 1;
         break;
       }
@@ -137,7 +157,8 @@ async function main() {
     messages: streamed,
     messages_indexed: viaIndex,
     decoded,
-    decoded_ros2_by_idl: decodedRos2,
+    decoded_ros2_by_schema: decodedRos2,
+    decoded_ros2_by_idl: decodedRos2ByIdl,
     statistics_messages: stats ? Number(stats.messageCount) : null,
     chunks: indexed.chunkIndexes.length,
     channels: channels.size,

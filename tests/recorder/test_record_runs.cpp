@@ -204,9 +204,13 @@ TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream M
   // what the decoder read is what the sim sent: the first truth frame is frame 0 of scenario record_test
   CHECK(up["topics"]["sim/truth"]["sample"]["scenario"] == "record_test");
   CHECK(up["topics"]["robot/1/rgbd"]["sample"]["color.length"].get<int>() > 0);
-  // the ROS-typed messages' CDR decoded by the omgidl decoder against the ROS 2 IDL (no ros2msg parser
-  // is vendored: the ros2msg text is checked by test_ros2_topics only)
-  CHECK(up["decoded_ros2_by_idl"].get<std::uint64_t>() > 0);
+  // every ROS-typed message decoded by its ros2msg schema text (Foxglove's rosmsg parser and ROS 2 CDR
+  // reader), and again by the omgidl decoder against the ROS 2 IDL, with the same result
+  std::uint64_t ros_typed = 0;
+  for (const auto& [topic, n] : per_topic) ros_typed += topic.starts_with("/") ? n : 0;
+  CHECK(ros_typed > 0);
+  CHECK(up["decoded_ros2_by_schema"] == ros_typed);
+  CHECK(up["decoded_ros2_by_idl"] == ros_typed);
   CHECK(up["topics"]["/robot_1/camera/image_raw"]["sample"]["encoding"] == "rgb8");
   CHECK(up["topics"]["/robot_1/camera/image_raw"]["sample"]["header.frame_id"] == "robot_1/camera_optical_frame");
   CHECK(up["topics"]["/robot_1/camera/image_raw"]["sample"]["data.length"] ==

@@ -28,8 +28,9 @@ if(NOT TARGET picket-sim OR NOT TARGET picket-ros2-bridge)
   return()
 endif()
 picket_add_test(NAME test_ros2_fastdds SOURCES test_ros2_fastdds.cpp ${PROJECT_SOURCE_DIR}/tests/integration/sim/sim_harness.cpp
-  LIBS picket_wire picket_test_support LABELS integration SERIAL)
+  LIBS picket_wire picket_ros2_types picket_test_support LABELS integration SERIAL)
 target_include_directories(test_ros2_fastdds PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration/sim)
 target_compile_definitions(test_ros2_fastdds PRIVATE
-  PICKET_FASTDDS_PROFILE="${PROJECT_SOURCE_DIR}/idl/ros2/fastdds-loopback.xml")
+  PICKET_FASTDDS_PROFILE="${PROJECT_SOURCE_DIR}/idl/ros2/fastdds-loopback.xml"
+  PICKET_ROS2_CONFIG_PATH="${PROJECT_SOURCE_DIR}/idl/ros2/cyclonedds-ros2-loopback.xml")
 add_dependencies(test_ros2_fastdds picket-sim picket-ros2-bridge picket-ros2-fastdds-peer)

@@ -1,6 +1,8 @@
 // checked by code we did not write: a real picket-sim, picket-ros2-bridge --drive 1, and a Fast DDS
 // participant (picket-ros2-fastdds-peer, the shipped loopback profile) that receives the bridge's colour
 // and depth images and a sonar Range and drives robot 1 through cmd_vel; the robot moves in the sim's truth.
+// And a late-joining ROS-side reader (tf2's static listener QoS) still gets /tf_static, the scenario's camera
+// mount in it.
 #include <catch2/catch.hpp>
 #include <signal.h>
 #include <unistd.h>
@@ -12,7 +14,9 @@
 #include <string>
 #include <thread>
 
+#include "picket/ros2/types.hpp"
 #include "picket/wire/participant.hpp"
+#include "picket/wire/sample.hpp"
 #include "process.hpp"
 #include "sim_harness.hpp"
 
@@ -24,6 +28,7 @@ namespace {
 constexpr const char* kWorld = R"(
 name: ros2_test
 arena: {size: [12, 8]}
+camera: {mount_height_m: 0.41}
 robots:
   - {id: 1, start: {x: 3.0, y: 4.0, yaw_deg: 0}}
 intruders:
@@ -60,7 +65,8 @@ TEST_CASE("a Fast DDS participant receives the bridge's images and ranges and dr
   Observer obs(participant);
   REQUIRE(obs.wait_matched(20s));
   const std::string dir = sim.dir();
-  ChildProcess bridge({bin_path("picket-ros2-bridge"), "--ros-domain", std::to_string(ros_domain), "--drive", "1"},
+  ChildProcess bridge({bin_path("picket-ros2-bridge"), "--ros-domain", std::to_string(ros_domain), "--drive", "1",
+                       "--scenario", dir + "/scenario.yaml"},
                       dir + "/bridge.log");
   auto spawned = obs.wait_event(picket_msg_EVENT_SPAWNED, 1, 20s);
   REQUIRE(spawned);
@@ -111,6 +117,50 @@ TEST_CASE("a Fast DDS participant receives the bridge's images and ranges and dr
   INFO("robot_1 from (" << start[0] << ", " << start[1] << ") to (" << last[0] << ", " << last[1] << ")");
   CHECK(moved > 0.3);
   CHECK(last[0] - start[0] > 0.3);
+
+  // /tf_static, read long after it was written (transient-local, as tf2's static listener asks): robot 1's
+  // eight sonars and its camera chain, the camera at the scenario's mount height
+  {
+    const dds_entity_t domain = dds_create_domain(static_cast<dds_domainid_t>(ros_domain),
+                                                  "file://" PICKET_ROS2_CONFIG_PATH);
+    REQUIRE(domain > 0);
+    const dds_entity_t ros = dds_create_participant(static_cast<dds_domainid_t>(ros_domain), nullptr, nullptr);
+    REQUIRE(ros > 0);
+    dds_qos_t* q = dds_create_qos();
+    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+    dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+    const dds_entity_t topic = dds_create_topic(
+        ros, picket::wire::TypeSupport<picket::ros2::TFMessage>::descriptor(), "rt/tf_static", q, nullptr);
+    REQUIRE(topic > 0);
+    const dds_entity_t reader = dds_create_reader(ros, topic, q, nullptr);
+    dds_delete_qos(q);
+    REQUIRE(reader > 0);
+    std::map<std::string, std::pair<std::string, double>> got;  // child -> parent, z
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (got.empty() && std::chrono::steady_clock::now() < deadline) {
+      void* ptr = nullptr;
+      dds_sample_info_t info;
+      if (dds_take(reader, &ptr, &info, 1, 1) == 1) {
+        if (info.valid_data) {
+          for (const auto& t : picket::wire::view(static_cast<const picket::ros2::TFMessage*>(ptr)->transforms)) {
+            got[std::string(t.child_frame_id)] = {std::string(t.header.frame_id), t.transform.translation.z};
+          }
+        }
+        (void)dds_return_loan(reader, &ptr, 1);
+      } else {
+        std::this_thread::sleep_for(20ms);
+      }
+    }
+    CHECK(got.size() == 10);
+    CHECK(got["robot_1/so0"].first == "robot_1/base_link");
+    CHECK(got["robot_1/so7"].first == "robot_1/base_link");
+    CHECK(got["robot_1/camera_link"].first == "robot_1/base_link");
+    CHECK(got["robot_1/camera_link"].second == Approx(0.41));
+    CHECK(got["robot_1/camera_optical_frame"].first == "robot_1/camera_link");
+    (void)dds_delete(ros);
+    (void)dds_delete(domain);
+  }
 
   // the bridge stops cleanly on SIGTERM and says what it bridged and refused
   bridge.signal(SIGTERM);
