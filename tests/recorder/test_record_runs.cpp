@@ -44,7 +44,7 @@ json read_json(const std::string& path) {
 // Runs `cmd` through /bin/sh with its output in `log`; the exit status.
 int shell(const std::string& cmd, const std::string& log) {
   ChildProcess p({"/bin/sh", "-c", cmd}, log);
-  const auto st = p.wait(120s);
+  const auto st = p.wait(300s);  // two decoders over every message: minutes on a loaded machine
   return st ? *st : -1;
 }
 
