@@ -12,21 +12,13 @@
 #include "picket/monitor/run_metrics.hpp"
 #include "picket/monitor/truth_frame.hpp"
 #include "picket/scenario/scenario.hpp"
+#include "picket/thesis/constants.hpp"
 
 namespace picket::monitor {
 
-// one Pioneer sonar's mount in the robot frame (x forward, y left, origin mid-axle)
-struct SonarMount {
-  double x_m;        // forward
-  double y_m;        // left
-  double angle_deg;  // beam direction, counter-clockwise from forward
-};
-
-// so0 (+90 deg, left) .. so7 (-90 deg, right): SEED.md's Pioneer 3-DX sonar poses
-inline constexpr std::array<SonarMount, 8> kPioneerSonars = {{
-    {0.061, 0.140, 90.0}, {0.110, 0.121, 50.0}, {0.146, 0.079, 30.0}, {0.164, 0.028, 10.0},
-    {0.164, -0.028, -10.0}, {0.146, -0.079, -30.0}, {0.110, -0.121, -50.0}, {0.061, -0.140, -90.0},
-}};
+// the Pioneer's sonar ring, so0 (+90 deg, left) .. so7 (-90 deg, right): the one table the sim casts from
+using thesis::SonarMount;
+using thesis::kPioneerSonars;
 
 // what one frame of the top-down view shows
 struct TopDownInput {
