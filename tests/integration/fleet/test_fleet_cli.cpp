@@ -38,17 +38,6 @@ bool wait_status(const std::string& run, Pred pred, std::chrono::seconds timeout
   return false;
 }
 
-// makes sure nothing of a fleet survives a failing test
-struct FleetGuard {
-  std::string runs_dir;
-  ~FleetGuard() {
-    try {
-      run_cli(runs_dir, {"down"});
-    } catch (...) {
-    }
-  }
-};
-
 }  // namespace
 
 TEST_CASE("picket up, add, kill -9, status and down do what they say", "[fleet][integration]") {
