@@ -16,25 +16,38 @@ namespace {
 const cv::Scalar kTileEmpty{70, 70, 70};
 const cv::Scalar kLabel{255, 255, 255};
 
-void label(cv::Mat& tile, const std::string& text) {
-  cv::putText(tile, text, {4, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 3, cv::LINE_AA);
-  cv::putText(tile, text, {4, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.4, kLabel, 1, cv::LINE_AA);
+// the narrowest tile still worth drawing (a label's first characters, a readable mask)
+constexpr int kMinTileWidth = 32;
+
+void label(cv::Mat& tile, const std::string& text, int baseline_y = 14) {
+  cv::putText(tile, text, {4, baseline_y}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 3, cv::LINE_AA);
+  cv::putText(tile, text, {4, baseline_y}, cv::FONT_HERSHEY_SIMPLEX, 0.4, kLabel, 1, cv::LINE_AA);
+}
+
+// two tiles (image, mask) per robot, 4:3, as wide as the strip allows
+int tile_width(cv::Size strip, std::size_t robots) {
+  if (robots == 0) return 0;
+  return std::min(strip.width / (2 * static_cast<int>(std::min<std::size_t>(robots, 1 << 20))), strip.height * 4 / 3);
 }
 
 }  // namespace
 
+bool mosaic_fits(cv::Size strip, std::size_t robots) { return tile_width(strip, robots) >= kMinTileWidth; }
+
 void draw_mosaic(cv::Mat& strip, const std::map<std::uint32_t, CameraImage>& images,
-                 const std::map<std::uint32_t, cv::Mat>& masks) {
+                 const std::map<std::uint32_t, cv::Mat>& masks, const std::string& mask_label) {
   strip.setTo(cv::Scalar(30, 30, 30));
   if (images.empty()) {
     label(strip, "no camera images");
     return;
   }
-  // two tiles (image, mask) per robot, 4:3, as wide as the strip allows
+  if (!mosaic_fits(strip.size(), images.size())) {
+    label(strip, std::to_string(images.size()) + " robots: too many for camera and mask tiles");
+    return;
+  }
   const int count = static_cast<int>(images.size());
-  const int tile_w = std::min(strip.cols / (2 * count), strip.rows * 4 / 3);
+  const int tile_w = tile_width(strip.size(), images.size());
   const int tile_h = tile_w * 3 / 4;
-  if (tile_w < 8 || tile_h < 6) return;
   int x = (strip.cols - 2 * count * tile_w) / 2;
   const int y = (strip.rows - tile_h) / 2;
   for (const auto& [id, image] : images) {
@@ -58,6 +71,7 @@ void draw_mosaic(cv::Mat& strip, const std::map<std::uint32_t, CameraImage>& ima
     }
     label(cam_tile, "robot " + std::to_string(id));
     label(mask_tile, "mask " + std::to_string(id));
+    if (!mask_label.empty()) label(mask_tile, mask_label, tile_h - 5);  // which policy and config made it
     cv::rectangle(strip, cv::Rect(x, y, 2 * tile_w, tile_h), {0, 0, 0}, 1);
     x += 2 * tile_w;
   }

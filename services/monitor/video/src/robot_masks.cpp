@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <utility>
 
 namespace picket::monitor {
 namespace {
@@ -23,9 +24,8 @@ cv::Scalar colour_of_name(const std::string& name) {
 }  // namespace
 
 RobotMasks::RobotMasks(const std::string& policy, robot::PolicyConfig config,
-                       const std::vector<scenario::Intruder>& intruders)
-    : policy_name_(policy), intruders_(intruders) {
-  config.perception.produce_masks = true;
+                       const std::vector<scenario::Intruder>& intruders, std::string config_name)
+    : policy_name_(policy), config_name_(std::move(config_name)), intruders_(intruders) {
   policy_ = robot::make_policy(policy, config);
 }
 
@@ -38,12 +38,10 @@ cv::Mat RobotMasks::mask(const CameraImage& image) {
   view.width_px = image.width_px;
   view.height_px = image.height_px;
   view.rgb = image.rgb.data();
-  robot::SonarScan sonar;  // no echoes, no pose: the decision is thrown away, only the masks are drawn
-  sonar.range_m.fill(std::numeric_limits<double>::infinity());
-  sonar.frame = image.frame;
-  (void)policy_->decide(sonar, view);
-  const auto masks = policy_->masks();
-  const auto classes = policy_->mask_classes();
+  const robot::Segmentation seg = policy_->segment(view);  // the perception alone: no decision
+  if (!seg.image_valid) return out;
+  const auto& masks = seg.masks;
+  const auto& classes = seg.classes;
   for (std::size_t k = 0; k < masks.size() && k < classes.size(); ++k) {
     const cv::Mat& m = masks[k];
     if (m.empty() || m.rows != out.rows || m.cols != out.cols || m.type() != CV_8U) continue;
@@ -59,8 +57,8 @@ cv::Mat RobotMasks::mask(const CameraImage& image) {
 std::string RobotMasks::note() const {
   std::string classes;
   for (const auto& c : policy_->mask_classes()) classes += (classes.empty() ? "" : ", ") + c.name;
-  return "the robots' own perception (policy '" + policy_name_ + "', classes " + classes +
-         ") run on each camera image the monitor received";
+  return "the robots' own segmentation (policy '" + policy_name_ + "', " + config_name_ + ", classes " + classes +
+         ") of each camera image the monitor received, without the rest of the decision";
 }
 
 }  // namespace picket::monitor

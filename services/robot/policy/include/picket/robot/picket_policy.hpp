@@ -40,6 +40,7 @@ class PicketPolicy : public Policy {
   Decision decide(const SonarScan& sonar, const ImageView& image) override;
   std::span<const cv::Mat> masks() const override { return detector_.masks(); }
   std::span<const ColourClass> mask_classes() const override { return detector_.classes(); }
+  Segmentation segment(const ImageView& image) const override;  // policy_segment.cpp
   std::uint64_t bad_frames() const override { return bad_frames_; }
 
   // the intruder tracks this robot knows of (after the last decide)

@@ -51,6 +51,13 @@ struct Decision {
   std::optional<double> target_bearing_rad; // its bearing in the robot's frame (+ = left), when measured
 };
 
+// one camera image through a policy's perception alone (Policy::segment)
+struct Segmentation {
+  bool image_valid{false};           // false when the view was unusable (then every mask is empty)
+  std::vector<ColourClass> classes;  // the policy's colour classes, in the order of the masks
+  std::vector<cv::Mat> masks;        // one CV_8U mask per class (255 = the class's pixels), image-sized
+};
+
 // a robot's brain: sensors in, decision out; pure (no I/O, no clock)
 class Policy {
  public:
@@ -74,6 +81,10 @@ class Policy {
   virtual std::span<const cv::Mat> masks() const = 0;
   // the colour class of each mask, in the same order (the monitor paints and labels them)
   virtual std::span<const ColourClass> mask_classes() const { return {}; }
+  // The segmentation decide() would make of `image` (the same classes and pixel tests), and nothing
+  // else: no sonar, no tracking, no decision; the policy's state is left as it was. For the monitor's
+  // mask tiles, which would otherwise run the whole decide() per image.
+  virtual Segmentation segment(const ImageView& image) const = 0;
   // frames whose image was unusable so far
   virtual std::uint64_t bad_frames() const = 0;
 };

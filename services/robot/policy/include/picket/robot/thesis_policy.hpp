@@ -19,6 +19,7 @@ class ThesisPolicy final : public Policy {
   Decision decide(const SonarScan& sonar, const ImageView& image) override;
   std::span<const cv::Mat> masks() const override { return segmenter_.masks(); }
   std::span<const ColourClass> mask_classes() const override { return segmenter_.classes(); }
+  Segmentation segment(const ImageView& image) const override;  // policy_segment.cpp
   std::uint64_t bad_frames() const override { return bad_frames_; }
   // the validated configuration
   const PolicyConfig& config() const { return config_; }
