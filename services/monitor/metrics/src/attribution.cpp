@@ -83,6 +83,7 @@ AttributedClaim attribute_claim(const IntruderClasses& classes, const TruthFrame
   for (const auto& s : c.sightings) {
     const auto body = attribute_sighting(classes, truth, c.robot_id, camera_forward_m, s.intruder, s.bearing_rad,
                                          s.distance_m, gate);
+    out.sightings.push_back(body);
     if (body && std::find(out.sighted.begin(), out.sighted.end(), *body) == out.sighted.end()) {
       out.sighted.push_back(*body);
     }

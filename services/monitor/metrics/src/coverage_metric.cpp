@@ -24,7 +24,7 @@ double CoverageSummary::mean_followed_measured() const {
 }
 
 CoverageMetric::CoverageMetric(const scenario::Scenario& sc, const CoverageSettings& settings)
-    : settings_(settings), classes_(sc) {
+    : settings_(settings) {
   for (const auto& i : sc.intruders) {
     names_.push_back(i.name);
     settled_.intruders[i.name];
@@ -75,8 +75,7 @@ void CoverageMetric::add_truth(const TruthFrame& t) {
   prune_claims();
 }
 
-void CoverageMetric::add_matched_claim(const ClaimSample& c, const TruthFrame& truth) {
-  const AttributedClaim a = attribute_claim(classes_, truth, c, settings_.camera_forward_m);
+void CoverageMetric::add_matched_claim(const ClaimSample& c, const TruthFrame& /*truth*/, const AttributedClaim& a) {
   auto& list = claims_[c.robot_id];
   Attributed entry{c.frame, a.target, a.target && std::isfinite(c.target_distance_m), a.sighted};
   const auto at = std::upper_bound(list.begin(), list.end(), c.frame,

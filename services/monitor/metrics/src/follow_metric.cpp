@@ -39,7 +39,7 @@ void put(nlohmann::json& o, const std::string& key, double v) {
 }  // namespace
 
 FollowMetric::FollowMetric(const scenario::Scenario& sc, const FollowSettings& settings, RunSeries* series)
-    : scenario_(sc), settings_(settings), classes_(sc), series_(series) {
+    : scenario_(sc), settings_(settings), series_(series) {
   for (const auto& i : sc.intruders) names_.push_back(i.name);
 }
 
@@ -52,9 +52,8 @@ void FollowMetric::add_truth(const TruthFrame& t) {
   }
 }
 
-void FollowMetric::add_matched_claim(const ClaimSample& c, const TruthFrame& t) {
+void FollowMetric::add_matched_claim(const ClaimSample& c, const TruthFrame& t, const AttributedClaim& attributed) {
   // the body the claim means, by geometry against this frame's truth
-  const AttributedClaim attributed = attribute_claim(classes_, t, c, settings_.camera_forward_m);
   const std::string target_body = attributed.target ? *attributed.target : std::string();
   FollowPoint p;
   p.t_s = t.t_s;

@@ -54,7 +54,7 @@ std::size_t CollisionSummary::total() const {
 RunMetrics::RunMetrics(const scenario::Scenario& sc) : RunMetrics(sc, metrics_config_for(sc)) {}
 
 RunMetrics::RunMetrics(const scenario::Scenario& sc, const MetricsConfig& config)
-    : config_(config), core_(std::make_unique<Core>(Core{sc, make_floor_map(sc), {}, {}})) {
+    : config_(config), core_(std::make_unique<Core>(Core{sc, make_floor_map(sc), {}, {}, IntruderClasses(sc)})) {
   for (const auto& f : core_->floor.static_bodies) core_->known_kinds[f.name] = f.kind;
   for (const auto& f : core_->floor.moving_bodies) core_->known_kinds[f.name] = f.kind;
   for (const auto& name : core_->floor.intruders) core_->known_kinds[name] = BodyKind::kIntruder;
@@ -219,7 +219,10 @@ void RunMetrics::add_claim(const ClaimSample& c) {
 }
 
 void RunMetrics::match(const ClaimSample& c, const TruthFrame& t) {
-  for (const auto& m : metrics_) m->add_matched_claim(c, t);
+  // by geometry against this frame's truth, once for every metric that credits bodies
+  const AttributedClaim attributed = attribute_claim(core_->classes, t, c, config_.camera_forward_m);
+  ++claims_attributed_;
+  for (const auto& m : metrics_) m->add_matched_claim(c, t, attributed);
 }
 
 void RunMetrics::begin_segment(const TruthSegment& segment) {

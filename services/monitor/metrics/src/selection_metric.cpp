@@ -43,19 +43,18 @@ nlohmann::json choice_json(const ChoiceSnapshot& c) {
 
 }  // namespace
 
-SelectionMetric::SelectionMetric(const scenario::Scenario& sc, const SelectionSettings& settings)
-    : settings_(settings), classes_(sc) {}
+SelectionMetric::SelectionMetric(const scenario::Scenario& /*sc*/, const SelectionSettings& settings)
+    : settings_(settings) {}
 
 void SelectionMetric::add_claim(const ClaimSample& c) {
   ids_.add(c);
   ++robots_[c.robot_id].received;
 }
 
-void SelectionMetric::add_matched_claim(const ClaimSample& c, const TruthFrame& t) {
+void SelectionMetric::add_matched_claim(const ClaimSample& c, const TruthFrame& t, const AttributedClaim& attributed) {
   auto& sel = robots_[c.robot_id];
   ++sel.matched;
   if (c.target.empty()) return;
-  const AttributedClaim attributed = attribute_claim(classes_, t, c, settings_.camera_forward_m);
   if (!attributed.target) {
     ++sel.counts.unattributed;  // its target matches no body of its class
     return;
@@ -92,10 +91,9 @@ void SelectionMetric::add_matched_claim(const ClaimSample& c, const TruthFrame& 
   snap.nearest = nearest->first;
   snap.agrees = agrees;
   snap.true_distance_m = seen;
-  for (const auto& s : c.sightings) {
-    const auto body = attribute_sighting(classes_, t, c.robot_id, settings_.camera_forward_m, s.intruder,
-                                         s.bearing_rad, s.distance_m);
-    if (body && std::isfinite(s.distance_m)) snap.measured_distance_m[*body] = s.distance_m;
+  for (std::size_t k = 0; k < c.sightings.size() && k < attributed.sightings.size(); ++k) {
+    const auto& body = attributed.sightings[k];
+    if (body && std::isfinite(c.sightings[k].distance_m)) snap.measured_distance_m[*body] = c.sightings[k].distance_m;
   }
   if (!sel.first_choice) sel.first_choice = snap;
   sel.last_choice = std::move(snap);

@@ -45,8 +45,9 @@ std::optional<std::string> attribute_sighting(const IntruderClasses& classes, co
 
 // one claim attributed: its target's body and the bodies of all its sightings
 struct AttributedClaim {
-  std::optional<std::string> target;  // the body the robot follows (nullopt: no target, or none matches)
-  std::vector<std::string> sighted;   // bodies its sightings match (each once)
+  std::optional<std::string> target;                    // the body the robot follows (nullopt: no target, or none matches)
+  std::vector<std::string> sighted;                     // bodies its sightings match (each once)
+  std::vector<std::optional<std::string>> sightings;    // each sighting's body, in the claim's order
 };
 
 // Attributes a whole claim against the truth of its frame.

@@ -56,7 +56,7 @@ class CoverageMetric : public Metric {
  public:
   CoverageMetric(const scenario::Scenario& scenario, const CoverageSettings& settings);
   void add_truth(const TruthFrame& frame) override;
-  void add_matched_claim(const ClaimSample& claim, const TruthFrame& truth) override;
+  void add_matched_claim(const ClaimSample& claim, const TruthFrame& truth, const AttributedClaim& attributed) override;
   void summarise(RunSummary& into) const override;
   void to_json(nlohmann::json& out) const override;
 
@@ -88,7 +88,6 @@ class CoverageMetric : public Metric {
   void prune_claims();
 
   CoverageSettings settings_;
-  IntruderClasses classes_;
   std::vector<std::string> names_;
   std::deque<Pending> pending_;
   std::map<std::uint32_t, std::deque<Attributed>> claims_;  // per robot, by frame

@@ -23,7 +23,7 @@ class FollowMetric : public Metric {
   FollowMetric(const scenario::Scenario& scenario, const FollowSettings& settings, RunSeries* series);
   void add_truth(const TruthFrame& frame) override;
   void add_claim(const ClaimSample& claim) override { ids_.add(claim); }
-  void add_matched_claim(const ClaimSample& claim, const TruthFrame& truth) override;
+  void add_matched_claim(const ClaimSample& claim, const TruthFrame& truth, const AttributedClaim& attributed) override;
   void summarise(RunSummary& into) const override;
   void to_json(nlohmann::json& out) const override;
 
@@ -33,7 +33,6 @@ class FollowMetric : public Metric {
 
   const scenario::Scenario& scenario_;
   FollowSettings settings_;
-  IntruderClasses classes_;
   RunSeries* series_;
   RobotIds ids_;
   std::vector<std::string> names_;  // intruders: the scenario's, then any the truth adds

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "picket/monitor/attribution.hpp"
 #include "picket/monitor/truth_frame.hpp"
 
 namespace picket::monitor {
@@ -22,8 +23,11 @@ class Metric {
   // Adds one credited claim as it arrives (before or after the truth of its frame).
   virtual void add_claim(const ClaimSample& /*claim*/) {}
   // Adds one credited claim together with the truth of its frame, once that frame is known (a claim
-  // whose frame never arrives, or came before the window kept, is never matched).
-  virtual void add_matched_claim(const ClaimSample& /*claim*/, const TruthFrame& /*truth*/) {}
+  // whose frame never arrives, or came before the window kept, is never matched), and the claim's
+  // attribution against that truth (its target's and sightings' bodies), computed once by the core for
+  // every metric.
+  virtual void add_matched_claim(const ClaimSample& /*claim*/, const TruthFrame& /*truth*/,
+                                 const AttributedClaim& /*attributed*/) {}
   // Adds one simulator event.
   virtual void add_event(const EventSample& /*event*/) {}
   // A new simulator's truth begins (the first, or one after a restart).

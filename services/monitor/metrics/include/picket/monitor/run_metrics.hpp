@@ -85,6 +85,8 @@ class RunMetrics {
   const ClaimCountMetric& claim_counts() const { return *claim_count_; }
   const CoverageMetric& coverage() const { return *coverage_metric_; }
   const StuckMetric& stuck() const { return *stuck_; }
+  // claims attributed against the truth of their frame so far (once each, shared by every metric)
+  std::uint64_t claims_attributed() const { return claims_attributed_; }
 
  private:
   // what the metrics hold references to: on the heap, so a moved RunMetrics keeps them valid
@@ -93,6 +95,7 @@ class RunMetrics {
     FloorMap floor;
     std::map<std::string, BodyKind> known_kinds;
     RunSeries series;
+    IntruderClasses classes;  // which bodies a colour class may mean: attribution, once per matched claim
     BodyKind kind_of(const std::string& name) const;
     CollisionType classify(const std::string& a, const std::string& b) const;
   };
@@ -124,6 +127,7 @@ class RunMetrics {
   std::map<std::string, std::size_t> event_counts_;
 
   std::vector<std::unique_ptr<Metric>> metrics_;
+  std::uint64_t claims_attributed_{0};
   ClaimCountMetric* claim_count_{nullptr};
   CoverageMetric* coverage_metric_{nullptr};
   StuckMetric* stuck_{nullptr};

@@ -24,7 +24,7 @@ class SelectionMetric : public Metric {
   SelectionMetric(const scenario::Scenario& scenario, const SelectionSettings& settings);
   void add_truth(const TruthFrame& frame) override { ids_.add(frame); }
   void add_claim(const ClaimSample& claim) override;
-  void add_matched_claim(const ClaimSample& claim, const TruthFrame& truth) override;
+  void add_matched_claim(const ClaimSample& claim, const TruthFrame& truth, const AttributedClaim& attributed) override;
   void summarise(RunSummary& into) const override;
   void to_json(nlohmann::json& out) const override;
 
@@ -39,7 +39,6 @@ class SelectionMetric : public Metric {
   SelectionCounts counts_of(const State& s) const;
 
   SelectionSettings settings_;
-  IntruderClasses classes_;
   RobotIds ids_;
   std::map<std::uint32_t, State> robots_;
 };
