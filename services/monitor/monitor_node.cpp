@@ -13,6 +13,7 @@
 #include "picket/robot/policy_config.hpp"
 #include "picket/monitor/report.hpp"
 #include "picket/monitor/status_json.hpp"
+#include "truth_admission.hpp"
 #include "wire_convert.hpp"
 
 namespace picket::monitor {
@@ -47,9 +48,12 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 }  // namespace
 
 struct MonitorNode::RobotSensors {
-  RobotSensors(const wire::Participant& p, std::uint32_t id)
-      : rgbd(p, wire::rgbd_topic(id), wire::Profile::kSensor), sonar(p, wire::sonar_topic(id), wire::Profile::kSensor) {}
-  wire::Reader<picket_msg_RgbdFrame> rgbd;
+  // `camera`: whether this robot's images are read at all (only when the strip can show its tiles)
+  RobotSensors(const wire::Participant& p, std::uint32_t id, bool camera)
+      : rgbd(camera ? std::make_unique<wire::Reader<picket_msg_RgbdFrame>>(p, wire::rgbd_topic(id), wire::Profile::kSensor)
+                    : nullptr),
+        sonar(p, wire::sonar_topic(id), wire::Profile::kSensor) {}
+  std::unique_ptr<wire::Reader<picket_msg_RgbdFrame>> rgbd;
   wire::Reader<picket_msg_SonarScan> sonar;
 };
 
@@ -76,7 +80,9 @@ MonitorNode::MonitorNode(const MonitorOptions& options, wire::ShutdownSignal& sh
       const robot::PolicyConfig robot_config = options_.robot_config.empty()
                                                    ? robot::PolicyConfig{}
                                                    : robot::load_policy_config(options_.robot_config.string());
-      masks_ = std::make_unique<RobotMasks>(options_.policy, robot_config, scenario_.intruders);
+      masks_ = std::make_unique<RobotMasks>(
+          options_.policy, robot_config, scenario_.intruders,
+          options_.robot_config.empty() ? std::string("default config") : options_.robot_config.filename().string());
       mask_note_ = masks_->note();
     } catch (const std::exception& e) {
       video_note_ = std::string("no video: ") + e.what();
@@ -173,65 +179,41 @@ void MonitorNode::write_partial() {
   }
 }
 
-std::optional<TruthSource::Admission> MonitorNode::admit_truth(const picket_msg_WorldTruth& msg,
-                                                              const dds_sample_info_t& info) {
-  const auto who = truth_reader_.publication_identity(info.publication_handle);
-  if (!who) {
-    // its writer is no longer matched: only the believed sim's last frames may still be read
-    if (believed_handle_ != 0 && info.publication_handle == believed_handle_) {
-      return TruthSource::Admission{TruthSource::Verdict::kAccept, truth_source_.map_frame(msg.frame),
-                                    truth_source_.map_time(static_cast<double>(msg.sim_time_ns) * 1e-9)};
-    }
-    return std::nullopt;
+std::optional<AdmittedTruth> MonitorNode::admit_truth(const picket_msg_WorldTruth& msg,
+                                                     const dds_sample_info_t& info) {
+  TruthWriter from;
+  from.key = info.publication_handle;
+  if (const auto who = truth_reader_.publication_identity(info.publication_handle)) {
+    from.writer = who->writer;
+    from.participant = who->participant;
   }
-  bool believed_matched = false;
-  if (believed_handle_ != 0 && info.publication_handle != believed_handle_) {
+  const auto believed_matched = [&] {
     const auto matched = truth_reader_.matched_publications();
-    believed_matched = std::find(matched.begin(), matched.end(), believed_handle_) != matched.end();
+    return std::find(matched.begin(), matched.end(), believed_.key) != matched.end();
+  };
+  auto admitted = admit_truth_sample(truth_source_, believed_, metrics_, msg, from, seconds_since(started_),
+                                     believed_matched, events_refused_);
+  if (admitted && admitted->new_segment && truth_source_.segments().back().index > 0) {
+    stopping_at_.reset();  // the old sim's "stopping" was a restart
   }
-  const double now_s = seconds_since(started_);
-  const TruthSource::Admission a =
-      truth_source_.admit(who->writer, msg.frame, static_cast<double>(msg.sim_time_ns) * 1e-9, now_s, believed_matched);
-  metrics_.set_truth_refused(truth_source_.refused_total() + events_refused_);
-  if (a.verdict == TruthSource::Verdict::kRefuse) {
-    const std::uint64_t n = truth_source_.refused_total();
-    if (n == 1 || n % 1000 == 0) {
-      spdlog::warn("truth: {} samples refused from a writer other than the simulator's (writer {}); not counted", n,
-                   wire::guid_text(who->writer));
-    }
-    return std::nullopt;
-  }
-  if (a.verdict == TruthSource::Verdict::kNewSegment) {
-    believed_handle_ = info.publication_handle;
-    believed_participant_ = who->participant;
-    const TruthSegment& seg = truth_source_.segments().back();
-    metrics_.begin_segment(seg);
-    if (seg.index > 0) {
-      spdlog::warn("the simulator restarted (new truth writer {}): segment {} begins at sim time {:.2f} s of the run "
-                   "(its own {:.2f} s), frame {}",
-                   wire::guid_text(who->writer), seg.index, seg.start_t_s, seg.start_t_s - seg.time_offset_s,
-                   seg.first_frame);
-      stopping_at_.reset();  // the old sim's "stopping" was a restart
-    }
-  }
-  return a;
+  return admitted;
 }
 
 bool MonitorNode::from_believed_sim(const dds_sample_info_t& info) const {
   // asked for every event, so the writer's identity is cached while it is matched: the sim's last event
   // ("stopping") is often read after the sim has left
   const auto who = event_reader_.publication_identity(info.publication_handle);
-  if (!believed_participant_) return true;  // before the first truth: nothing to compare with yet
+  if (!believed_.participant) return true;  // before the first truth: nothing to compare with yet
   if (!who) {
     // a writer gone before its identity was read: believed only once the believed sim has left too (its
     // last words), never while the sim is there
     const auto matched = truth_reader_.matched_publications();
-    return std::find(matched.begin(), matched.end(), believed_handle_) == matched.end();
+    return std::find(matched.begin(), matched.end(), believed_.key) == matched.end();
   }
-  if (who->participant == *believed_participant_) return true;
+  if (who->participant == *believed_.participant) return true;
   // a restarted sim speaks on sim/events before its first truth: believed once the old sim has left
   const auto matched = truth_reader_.matched_publications();
-  return std::find(matched.begin(), matched.end(), believed_handle_) == matched.end();
+  return std::find(matched.begin(), matched.end(), believed_.key) == matched.end();
 }
 
 void MonitorNode::drain_truth() {
@@ -241,10 +223,10 @@ void MonitorNode::drain_truth() {
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (!samples.info(i).valid_data) continue;
       const picket_msg_WorldTruth& msg = samples[i];
-      const auto admitted = admit_truth(msg, samples.info(i));
+      auto admitted = admit_truth(msg, samples.info(i));
       if (!admitted) continue;
-      // onto the run's timeline: a restarted sim counts from zero again
-      TruthFrame frame = to_run_frame(msg, admitted->frame, admitted->t_s);
+      // on the run's timeline: a restarted sim counts from zero again
+      TruthFrame frame = std::move(admitted->frame);
       if (metrics_.frames() == 0) {
         spdlog::info("first truth: frame {}, sim time {:.2f} s, {} bodies", frame.frame, frame.t_s, frame.bodies.size());
         if (msg.scenario != nullptr && scenario_.name != msg.scenario) {
@@ -311,10 +293,13 @@ void MonitorNode::drain_events() {
 }
 
 void MonitorNode::ensure_sensor_readers(const TruthFrame& frame) {
+  // a fleet too large for the camera strip: its images (160 x 120 x 3 per robot per frame) are not read
+  const bool cameras = mosaic_fits(cv::Size(kVideoWidth, kStripHeight),
+                                   std::max(scenario_.robots.size(), frame.robots.size()));
   for (const auto& r : frame.robots) {
     if (sensors_.contains(r.robot_id)) continue;
     try {
-      sensors_[r.robot_id] = std::make_unique<RobotSensors>(participant_, r.robot_id);
+      sensors_[r.robot_id] = std::make_unique<RobotSensors>(participant_, r.robot_id, cameras);
     } catch (const std::exception& e) {
       // counted, not fatal: the video just lacks this robot's sensors
       ++bad_samples_;
@@ -328,7 +313,8 @@ void MonitorNode::drain_sensors() {
   for (auto& [id, s] : sensors_) {
     if (!s) continue;
     for (;;) {
-      auto samples = s->rgbd.take(4);
+      if (!s->rgbd) break;
+      auto samples = s->rgbd->take(4);
       if (samples.empty()) break;
       for (std::size_t i = samples.size(); i-- > 0;) {
         if (!samples.info(i).valid_data) continue;
@@ -370,12 +356,12 @@ void MonitorNode::render_video_frame() {
     }
     cv::Mat strip = canvas(cv::Rect(0, kVideoHeight - kStripHeight, kVideoWidth, kStripHeight));
     std::map<std::uint32_t, cv::Mat> masks;
-    if (masks_) {
+    if (masks_ && mosaic_fits(strip.size(), shown.size())) {  // only tiles that will be drawn
       for (const auto& [id, image] : shown) {
         if (image.width_px > 0) masks.emplace(id, masks_->mask(image));
       }
     }
-    draw_mosaic(strip, shown, masks);
+    draw_mosaic(strip, shown, masks, masks_ ? masks_->tile_label() : std::string());
     video_->push(std::move(canvas));
   } catch (const std::exception& e) {
     spdlog::warn("video: frame {} not drawn: {}", truth->frame, e.what());

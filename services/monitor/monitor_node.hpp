@@ -24,6 +24,7 @@
 #include "picket/scenario/scenario.hpp"
 #include "picket/wire/participant.hpp"
 #include "picket/wire/waitset.hpp"
+#include "truth_admission.hpp"
 
 namespace picket::monitor {
 
@@ -58,7 +59,7 @@ class MonitorNode {
   struct RobotSensors;
 
   // whether a truth or event sample comes from the simulator the monitor believes (see TruthSource)
-  std::optional<TruthSource::Admission> admit_truth(const picket_msg_WorldTruth& msg, const dds_sample_info_t& info);
+  std::optional<AdmittedTruth> admit_truth(const picket_msg_WorldTruth& msg, const dds_sample_info_t& info);
   bool from_believed_sim(const dds_sample_info_t& info) const;
   void drain_truth();
   void drain_claims();
@@ -86,8 +87,7 @@ class MonitorNode {
   std::unique_ptr<ClaimIntake> intake_;
   std::map<std::uint32_t, std::unique_ptr<RobotSensors>> sensors_;
   TruthSource truth_source_;
-  dds_instance_handle_t believed_handle_{0};        // the believed sim's truth writer (0: none yet)
-  std::optional<wire::Guid> believed_participant_;  // and its participant (its events are believed)
+  BelievedSim believed_;  // the believed sim's truth writer (a publication handle) and participant
   std::uint64_t events_refused_{0};
 
   std::optional<std::chrono::steady_clock::time_point> last_truth_at_;

@@ -14,6 +14,7 @@
 #include "picket/monitor/status_json.hpp"
 #include "picket/recorder/mcap_reader.hpp"
 #include "picket/wire/topics.hpp"
+#include "truth_admission.hpp"
 #include "wire_convert.hpp"
 
 namespace picket::monitor {
@@ -107,28 +108,14 @@ class Replay {
   void truth(const McapChannel& c, const McapMessage& m) {
     auto d = decode<picket_msg_WorldTruth>(m);
     if (!d) return;
-    const auto& msg = d->as<picket_msg_WorldTruth>();
-    const auto writer = guid_of(c, "dds_writer_guid");
-    std::optional<TruthSource::Admission> a;
-    if (!writer) {
-      // a writer gone before the recorder could ask: only the believed sim's last frames (as live)
-      if (believed_channel_ != 0 && c.id == believed_channel_) {
-        a = TruthSource::Admission{TruthSource::Verdict::kAccept, truth_source_.map_frame(msg.frame),
-                                   truth_source_.map_time(static_cast<double>(msg.sim_time_ns) * 1e-9)};
-      }
-    } else {
-      const bool believed_matched = believed_channel_ != 0 && c.id != believed_channel_ && heard_later(believed_channel_);
-      a = truth_source_.admit(*writer, msg.frame, static_cast<double>(msg.sim_time_ns) * 1e-9, now_s_, believed_matched);
-      metrics_.set_truth_refused(truth_source_.refused_total() + events_refused_);
-      if (a->verdict == TruthSource::Verdict::kRefuse) return;
-      if (a->verdict == TruthSource::Verdict::kNewSegment) {
-        believed_channel_ = c.id;
-        believed_participant_ = guid_of(c, "dds_participant_guid");
-        metrics_.begin_segment(truth_source_.segments().back());
-      }
-    }
-    if (!a) return;
-    metrics_.add_truth(to_run_frame(msg, a->frame, a->t_s));
+    TruthWriter from;
+    from.key = c.id;
+    from.writer = guid_of(c, "dds_writer_guid");  // none: a writer gone before the recorder could ask
+    from.participant = guid_of(c, "dds_participant_guid");
+    const auto heard = [&] { return heard_later(static_cast<std::uint16_t>(believed_.key)); };
+    auto a = admit_truth_sample(truth_source_, believed_, metrics_, d->as<picket_msg_WorldTruth>(), from, now_s_, heard,
+                                events_refused_);
+    if (a) metrics_.add_truth(a->frame);
   }
 
   void presence(const McapChannel& c, const McapMessage& m) {
@@ -191,7 +178,8 @@ class Replay {
     auto d = decode<picket_msg_SimEvent>(m);
     if (!d) return;
     const auto who = guid_of(c, "dds_participant_guid");
-    bool believed = !believed_participant_ || (who && *who == *believed_participant_) || !heard_later(believed_channel_);
+    bool believed = !believed_.participant || (who && *who == *believed_.participant) ||
+                    !heard_later(static_cast<std::uint16_t>(believed_.key));
     if (!believed) {
       ++events_refused_;
       metrics_.set_truth_refused(truth_source_.refused_total() + events_refused_);
@@ -214,8 +202,7 @@ class Replay {
   TruthSource truth_source_;
   ClaimOwnership ownership_;
   const std::map<std::uint16_t, std::uint64_t>& last_heard_;
-  std::uint16_t believed_channel_{0};
-  std::optional<std::array<std::uint8_t, 16>> believed_participant_;
+  BelievedSim believed_;  // the believed sim's channel and participant
   std::deque<Waiting> waiting_;
   std::uint64_t first_ns_{0};
   std::uint64_t now_ns_{0};
