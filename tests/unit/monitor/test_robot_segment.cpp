@@ -3,6 +3,8 @@
 // policy's own state alone, and RobotMasks paints exactly those pixels, saying which policy and config.
 #include <catch2/catch.hpp>
 
+#include <chrono>
+#include <cstdio>
 #include <random>
 
 #include <opencv2/core.hpp>
@@ -177,4 +179,24 @@ TEST_CASE("the strip shows tiles only while they are legible", "[monitor][video]
   draw_mosaic(canvas, twelve, {}, "picket, default config");
   cv::cvtColor(canvas, grey, cv::COLOR_BGR2GRAY);
   CHECK(cv::countNonZero(grey(cv::Rect(0, 20, 960, 90)) != 30) > 10000);
+}
+
+// what one mask tile costs: the whole decide() (as the tiles did) against segment() alone, per policy
+// (build/bin/test_monitor "[.bench]"; prints microseconds per 160 x 120 image)
+TEST_CASE("time per mask tile: decide() against segment()", "[.bench]") {
+  const CameraImage img = mixed_image(3);
+  constexpr int kImages = 400;
+  for (const char* policy_name : {"thesis", "picket", "braitenberg"}) {
+    robot::PolicyConfig config;
+    config.perception.produce_masks = true;
+    const auto policy = robot::make_policy(policy_name, config);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < kImages; ++i) (void)policy->decide(clear_sonar(static_cast<std::uint64_t>(i) + 1), view_of(img));
+    const auto t1 = std::chrono::steady_clock::now();
+    for (int i = 0; i < kImages; ++i) (void)policy->segment(view_of(img));
+    const auto t2 = std::chrono::steady_clock::now();
+    const auto us = [](auto d) { return std::chrono::duration<double, std::micro>(d).count() / kImages; };
+    std::printf("%-12s decide() %8.1f us   segment() %8.1f us per image\n", policy_name, us(t1 - t0), us(t2 - t1));
+  }
+  SUCCEED();
 }
