@@ -99,3 +99,47 @@ TEST_CASE("every matched claim is attributed once, for every metric", "[monitor]
   CHECK(m.coverage().summary().intruders.at("blue").followed_frames > 0);
   CHECK(m.coverage().summary().intruders.at("blue").detected_frames > 0);
 }
+
+TEST_CASE("a claim handed over again (a rediscovered participant's history) is counted once", "[monitor][claims]") {
+  RunMetrics m(arena_scenario());
+  auto add = [&m](std::uint64_t seq) {
+    ClaimSample c = claim(1, seq, "blue");
+    c.seq = seq;
+    m.add_claim(c);
+  };
+  for (std::uint64_t k = 0; k < 50; ++k) {
+    TruthFrame t = frame(k);
+    t.bodies = {robot(1, 3, 3), intruder("blue", 9, 3), intruder("green", 18, 8)};
+    t.views = {{1, "blue", 300, 5.8}};
+    t.robots = {online(1)};
+    m.add_truth(t);
+  }
+  for (std::uint64_t seq = 0; seq < 10; ++seq) add(seq);
+  for (std::uint64_t seq = 3; seq < 8; ++seq) add(seq);  // the reader got the writer's history again
+  add(12);                                                // 10 and 11 were lost
+  add(0);
+  add(12);
+  const auto per = m.claim_counts().per_robot();
+  CHECK(per.at(1).published == 13);
+  CHECK(per.at(1).received == 11);
+  CHECK(per.at(1).missed() == 2);
+  CHECK(m.claim_counts().duplicates() == 7);
+  nlohmann::json j;
+  m.claim_counts().to_json(j);
+  CHECK(j["claims"]["duplicates"] == 7);
+  CHECK(j["claims"]["missed"] == 2);
+}
+
+TEST_CASE("truth frames missed put a bold line in the report's first table", "[monitor][report]") {
+  RunMetrics m(arena_scenario());
+  for (const std::uint64_t k : {0, 1, 2, 5, 6}) {  // 3 and 4 never arrived
+    TruthFrame t = frame(k);
+    t.bodies = {robot(1, 3, 3)};
+    m.add_truth(t);
+  }
+  const RunSummary s = m.summary();
+  CHECK(metrics_json(s, m)["frames_missed"] == 2);
+  const std::string table = first_table(report_markdown(s, m, ReportContext{}));
+  CHECK(table.find("| **truth frames missed** | **2 of the simulator's frames never reached the monitor") !=
+        std::string::npos);
+}

@@ -1,14 +1,55 @@
 #include "picket/monitor/claim_count_metric.hpp"
 
 #include <algorithm>
+#include <iterator>
 
 namespace picket::monitor {
 
+namespace {
+
+// whether `seq` lies in one of the ranges [first, end)
+bool covered(const std::map<std::uint64_t, std::uint64_t>& ranges, std::uint64_t seq) {
+  auto it = ranges.upper_bound(seq);
+  if (it == ranges.begin()) return false;
+  --it;
+  return seq < it->second;
+}
+
+// adds `seq` (not covered) to the ranges, merging neighbours: a run without losses stays one range
+void insert(std::map<std::uint64_t, std::uint64_t>& ranges, std::uint64_t seq) {
+  auto next = ranges.lower_bound(seq + 1);  // the first range starting after seq
+  std::uint64_t first = seq;
+  std::uint64_t end = seq + 1;
+  if (next != ranges.begin()) {
+    auto prev = std::prev(next);
+    if (prev->second == seq) {  // seq extends the range before it
+      first = prev->first;
+      ranges.erase(prev);
+    }
+  }
+  if (next != ranges.end() && next->first == end) {  // and joins the one after it
+    end = next->second;
+    ranges.erase(next);
+  }
+  ranges[first] = end;
+}
+
+}  // namespace
+
+bool ClaimCountMetric::seen(const ClaimSample& c) const {
+  const auto r = sessions_.find(c.robot_id);
+  if (r == sessions_.end()) return false;
+  const auto s = r->second.find(c.session);
+  return s != r->second.end() && covered(s->second.seqs, c.seq);
+}
+
 void ClaimCountMetric::add_claim(const ClaimSample& c) {
   Session& s = sessions_[c.robot_id][c.session];
-  if (s.any && s.last_seq == c.seq) return;  // the same claim twice (a re-sent history sample)
-  s.any = true;
-  s.last_seq = c.seq;
+  if (covered(s.seqs, c.seq)) {  // the same claim again
+    ++duplicates_;
+    return;
+  }
+  insert(s.seqs, c.seq);
   // counts grow within a session: the largest seen is the newest (claims may arrive out of order)
   for (const auto& [reason, n] : c.robot_refused) {
     if (n == 0) continue;
@@ -89,7 +130,8 @@ void ClaimCountMetric::to_json(nlohmann::json& out) const {
                               {"by_robot", nlohmann::json::object()}};
   for (const auto& [id, reasons] : refused_by_robots()) by_robots["by_robot"][std::to_string(id)] = reasons;
   out["claims"] = {{"published", t.published}, {"received", t.received}, {"missed", t.missed()},
-                   {"robots", robots}, {"refused", refused}, {"refused_by_robots", by_robots}};
+                   {"duplicates", duplicates_}, {"robots", robots}, {"refused", refused},
+                   {"refused_by_robots", by_robots}};
 }
 
 }  // namespace picket::monitor

@@ -59,6 +59,11 @@ void section_summary(std::ostringstream& o, const RunSummary& s, const RunMetric
     o << "| **claims missed** | **" << claims.missed() << " of " << claims.published
       << " published claims never reached the monitor: claim-based numbers below are incomplete** |\n";
   }
+  if (s.frames_missed > 0) {
+    o << "| **truth frames missed** | **" << s.frames_missed << " of the simulator's frames never reached the monitor "
+      << "(gaps in its frame numbers; e.g. a participant lease that ran out on a starved machine): truth-based "
+         "numbers below leave them out** |\n";
+  }
   if (m.claim_counts().refused_total() > 0) {
     o << "| **claims refused** | **" << m.claim_counts().refused_total()
       << " claims were not credited (forged or out of bounds; see Robot processes)** |\n";

@@ -18,16 +18,15 @@ Segmentation ThesisPolicy::segment(const ImageView& image) const {
 }
 
 Segmentation PicketPolicy::segment(const ImageView& image) const {
-  // the picket and braitenberg policies: the HSV blob detector's per-class masks (every pixel of the
-  // class, before connected components drop specks), with decide()'s classes and blob settings
-  BlobDetectorConfig config = params_.blobs;
-  config.produce_masks = true;
-  BlobDetector detector(detector_.classes(), config);
+  // the picket and braitenberg policies: the blob detector's per-class masks are every pixel of the class
+  // (the same per-pixel test as the segmenter's, before connected components drop specks), so the
+  // segmenter with the detector's classes gives them without the components and depth work
+  ColourSegmenter segmenter(detector_.classes(), true);
   std::vector<ColourSighting> sightings;
   Segmentation out;
-  out.image_valid = detector.detect(image, sightings);
-  out.classes = detector.classes();
-  out.masks = detector.masks();
+  out.image_valid = segmenter.segment(image, sightings);
+  out.classes = segmenter.classes();
+  out.masks = segmenter.masks();
   return out;
 }
 

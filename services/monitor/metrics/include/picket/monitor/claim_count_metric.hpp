@@ -20,6 +20,11 @@ struct ClaimCounts {
 class ClaimCountMetric : public Metric {
  public:
   void add_claim(const ClaimSample& claim) override;
+  // Whether this claim (robot, session, seq) was received before: DDS hands a transient-local claim over
+  // again when a participant is rediscovered (a lease that ran out under load); add_claim counts such a
+  // claim as a duplicate, not as received (it would hide a missed one).
+  bool seen(const ClaimSample& claim) const;
+  std::uint64_t duplicates() const { return duplicates_; }
   // Counts one claim the monitor refused to credit, by reason ("not_owner", "too_many_sightings", ...).
   void add_refused(std::uint32_t robot_id, const std::string& reason);
   void to_json(nlohmann::json& out) const override;
@@ -42,14 +47,14 @@ class ClaimCountMetric : public Metric {
  private:
   struct Session {
     std::uint64_t next_seq{0};  // highest seq seen + 1
-    std::uint64_t received{0};  // claims received
-    std::uint64_t last_seq{0};  // to drop an immediate duplicate
-    bool any{false};
+    std::uint64_t received{0};  // distinct claims received
+    std::map<std::uint64_t, std::uint64_t> seqs;  // the seq numbers received, as ranges [first, end)
     std::map<std::string, std::uint64_t> robot_refused;  // the newest (largest) count per reason
   };
   std::map<std::uint32_t, std::map<std::uint64_t, Session>> sessions_;  // robot -> session -> counts
   std::map<std::string, std::uint64_t> refused_by_reason_;
   std::map<std::uint32_t, std::uint64_t> refused_by_robot_;
+  std::uint64_t duplicates_{0};
 };
 
 }  // namespace picket::monitor
