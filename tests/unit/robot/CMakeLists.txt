@@ -5,6 +5,7 @@ picket_add_test(NAME test_robot
     coordination/far_blob_test.cpp
     navigation/arithmetic_mean_navigation_test.cpp
     navigation/local_planner_test.cpp
+    navigation/mover_watch_test.cpp
     perception/blob_detector_test.cpp
     perception/colour_segmenter_test.cpp
     perception/colour_lighting_test.cpp

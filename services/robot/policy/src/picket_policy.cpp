@@ -88,7 +88,8 @@ PicketPolicy::PicketPolicy(const PolicyConfig& config, PicketParams params, Avoi
       board_(params.board),
       obstacles_(params.planner, params.body),
       escape_(params.escape),
-      explorer_(params.explorer) {}
+      explorer_(params.explorer),
+      mover_watch_(params.movers) {}
 
 void PicketPolicy::observe_fleet(std::uint32_t self_id, std::span<const PeerClaim> claims) {
   self_id_ = self_id;
@@ -112,6 +113,8 @@ void PicketPolicy::start_over() {
   obstacles_ = ObstacleMemory(params_.planner, params_.body);
   escape_ = WedgeEscape(params_.escape);
   explorer_ = Explorer(params_.explorer);
+  mover_watch_ = MoverWatch(params_.movers);
+  movers_now_.clear();
   depth_points_.clear();
   assigned_id_ = 0;
   role_ = Role{};
@@ -243,6 +246,17 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
     }
   }
   const std::vector<LocalPoint>& points = obstacles_.points();
+  // bodies closing on the robot faster than a static surface could; teammates and intruders are
+  // kept clear of by their own rules (their positions are known), so a mover at one of them is it
+  mover_watch_.update(now, has_pose, pose, sonar, params_.body);
+  movers_now_.clear();
+  if (has_pose) {
+    for (const PeerClaim& p : peers) {
+      if (p.has_pose) mover_watch_.forget_near(p.x_m, p.y_m, params_.movers.exclude_m);
+    }
+    for (const WorldPoint& t : targets) mover_watch_.forget_near(t.x_m, t.y_m, params_.movers.exclude_m);
+    movers_now_ = mover_watch_.movers(pose);
+  }
 
   // 5. the goal: pursue, follow by prediction through a dropout, search, or explore
   Goal goal;
@@ -439,6 +453,21 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
       last_heading_rad_ = m.heading_rad;
       v = m.speed_m_s;
       w = m.turn_rad_s;
+      if (!movers_now_.empty()) {
+        // a body moving toward the robot: the speed along its axis that lets it pass (on, slower,
+        // stopped or backing), within the room the static obstacles leave ahead and behind
+        const PlannerConfig& pc = params_.planner;
+        auto room = [&](double clear) {
+          return std::clamp((clear - pc.stop_clearance_m) / (pc.slow_clearance_m - pc.stop_clearance_m), 0.0, 1.0);
+        };
+        const double ahead = pc.max_speed_m_s * room(m.ahead_clearance_m);
+        const double behind = pc.max_reverse_m_s * room(clearance_along(points, kPi, params_.body, pc, true));
+        const double yielded = yield_speed(movers_now_, v, -behind, ahead, params_.movers);
+        if (yielded != v) {
+          v = yielded;
+          ++yields_;
+        }
+      }
     }
     escape_.commanded(v, w);
     out.wheels = wheels_for(v, w, params_.body, max_wheel);

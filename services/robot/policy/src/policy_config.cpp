@@ -205,8 +205,29 @@ constexpr std::array<Key<FarBlobConfig>, 8> kFarBlobKeys{{
     {"tie_m", &FarBlobConfig::tie_m, at_least(0.0), "nearer a far blob by less than this: the lower id keeps it, m"},
 }};
 
-constexpr std::array<std::string_view, 10> kPicketSections{"pursuit", "blobs",  "depth",      "planner", "escape",
-                                                           "explorer", "board", "assignment", "watch",   "far_blob"};
+constexpr std::array<Key<MoverConfig>, 14> kMoverKeys{{
+    {"window_s", &MoverConfig::window_s, above(0.0), "a beam's range rate is judged over this much sim time, s"},
+    {"min_span_s", &MoverConfig::min_span_s, above(0.0), "with at least this much history of one surface, s"},
+    {"max_range_m", &MoverConfig::max_range_m, at_least(0.0), "echoes farther than this are not judged, m"},
+    {"max_step_m", &MoverConfig::max_step_m, above(0.0), "a range step larger than this: another surface, m"},
+    {"max_turn_rad", &MoverConfig::max_turn_rad, at_least(0.0), "turning more than this over the window: not judged, rad"},
+    {"min_closing_m_s", &MoverConfig::min_closing_m_s, above(0.0),
+     "closing faster than a static point by more than this: a mover, m/s"},
+    {"wall_ratio", &MoverConfig::wall_ratio, at_least(0.0),
+     "and by more than this times the robot's speed across the beam (a wall at the echo limit)"},
+    {"hold_s", &MoverConfig::hold_s, at_least(0.0), "a mover is predicted this long after its last measurement, s"},
+    {"body_radius_m", &MoverConfig::body_radius_m, at_least(0.0), "a mover's centre beyond its echo, m"},
+    {"clearance_m", &MoverConfig::clearance_m, at_least(0.0), "centre distance kept from a mover; 0 = no yielding, m"},
+    {"horizon_s", &MoverConfig::horizon_s, at_least(0.0), "a mover's motion is predicted this far ahead, s"},
+    {"speed_step_m_s", &MoverConfig::speed_step_m_s, above(0.0), "candidate speeds along the axis this far apart, m/s"},
+    {"merge_m", &MoverConfig::merge_m, at_least(0.0), "a mover measured this near a known one is that one, m"},
+    {"exclude_m", &MoverConfig::exclude_m, at_least(0.0),
+     "a mover this near a teammate or an intruder track is that body (other rules keep clear of it), m"},
+}};
+
+constexpr std::array<std::string_view, 11> kPicketSections{"pursuit", "blobs",  "depth",      "planner", "escape",
+                                                           "explorer", "board", "assignment", "watch",   "far_blob",
+                                                           "movers"};
 
 
 std::string text(double value) { return config::format_number(value); }
@@ -384,6 +405,7 @@ void validate_picket(const PicketParams& p) {
   check_section<AssignmentConfig>(kAssignmentKeys, p.assignment, "picket.assignment");
   check_section<WatchConfig>(kWatchKeys, p.watch, "picket.watch");
   check_section<FarBlobConfig>(kFarBlobKeys, p.far_blob, "picket.far_blob");
+  check_section<MoverConfig>(kMoverKeys, p.movers, "picket.movers");
   // rules between keys, reported at the key a user would change
   if (p.pursuit.hold_band_m >= p.pursuit.standoff_m) {
     throw PolicyConfigError("picket.pursuit.hold_band_m", "= " + text(p.pursuit.hold_band_m) +
@@ -394,6 +416,11 @@ void validate_picket(const PicketParams& p) {
     throw PolicyConfigError("picket.planner.slow_clearance_m", "= " + text(p.planner.slow_clearance_m) +
                                                                    ": must be > picket.planner.stop_clearance_m " +
                                                                    text(p.planner.stop_clearance_m));
+  }
+  if (p.movers.min_span_s > p.movers.window_s) {
+    throw PolicyConfigError("picket.movers.min_span_s", "= " + text(p.movers.min_span_s) +
+                                                            ": must be <= picket.movers.window_s " +
+                                                            text(p.movers.window_s));
   }
   if (p.watch.leave_m < p.watch.arrive_m) {
     throw PolicyConfigError("picket.watch.leave_m", "= " + text(p.watch.leave_m) + ": must be >= picket.watch.arrive_m " +
@@ -453,6 +480,7 @@ void apply_policy_document(const config::Value& root, PolicyConfig& config) {
     read_section<AssignmentConfig>(section, "assignment", kAssignmentKeys, p.assignment, lines);
     read_section<WatchConfig>(section, "watch", kWatchKeys, p.watch, lines);
     read_section<FarBlobConfig>(section, "far_blob", kFarBlobKeys, p.far_blob, lines);
+    read_section<MoverConfig>(section, "movers", kMoverKeys, p.movers, lines);
   }
   try {
     validate(out);

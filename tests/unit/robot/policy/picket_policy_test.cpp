@@ -391,6 +391,35 @@ TEST_CASE("picket: a wall straight ahead is not driven into", "[policy]") {
   CHECK(std::abs(turn_of(d)) > 1.0);
 }
 
+TEST_CASE("picket: a body closing from the side on a robot holding at the standoff makes it drive out of the way",
+          "[policy][movers]") {
+  for (const bool yielding : {true, false}) {
+    INFO((yielding ? "yielding" : "yielding off (picket.movers.clearance_m 0)"));
+    PicketParams params = still_params();
+    if (!yielding) params.movers.clearance_m = 0.0;
+    PicketPolicy policy(PolicyConfig{}, params);
+    policy.observe_fleet(1, {});
+    const TestFrame frame = blue_at(80, 1800);  // blue dead ahead at the standoff: holding
+    Decision d;
+    for (std::uint64_t f = 1; f <= 20; ++f) {
+      SonarScan s = scan_at(f, 0, 0, 0);
+      s.range_m[0] = 1.0 - 0.25 * kPeriod * static_cast<double>(f);  // so0: a body coming from the left, 0.25 m/s
+      d = policy.decide(s, view_of(frame));
+    }
+    const double forward = 0.5 * (d.wheels.left_rad_s + d.wheels.right_rad_s);
+    if (yielding) {
+      CHECK(policy.yields() > 0);
+      REQUIRE(policy.movers().size() == 1);
+      CHECK(policy.movers()[0].vy_m_s < -0.15);
+      CHECK(std::abs(forward) > 1.0);  // rad/s of the wheels: about 0.1 m/s or more
+    } else {
+      CHECK(policy.yields() == 0);
+      CHECK(std::abs(forward) < 0.1);
+      CHECK(d.mode == Mode::kStop);
+    }
+  }
+}
+
 TEST_CASE("braitenberg: an obstacle on the left spins right at 0.7 MAX_SPEED; free space pursues", "[policy]") {
   PicketPolicy policy(PolicyConfig{}, PicketParams{}, Avoidance::kBraitenberg);
   CHECK(policy.name() == "braitenberg");

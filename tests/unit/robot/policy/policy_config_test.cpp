@@ -200,7 +200,11 @@ picket:
     distance_m: 3.0
   far_blob:
     memory_s: 4.0
+  movers:
+    clearance_m: 0.9
 )");
+  CHECK(c.picket.movers.clearance_m == 0.9);
+  CHECK(c.picket.movers.hold_s == MoverConfig{}.hold_s);
   CHECK(c.picket.far_blob.memory_s == 4.0);
   CHECK(c.picket.far_blob.bearing_tolerance_rad == FarBlobConfig{}.bearing_tolerance_rad);
   CHECK(c.picket.claim_expiry_s == 0.5);
@@ -226,6 +230,10 @@ TEST_CASE("picket: a bad, unknown or inconsistent picket key names the file, lin
                         Catch::Contains("(0, 1.5)"));
   CHECK_THROWS_WITH(from_yaml("picket:\n  far_blob:\n    bearing_tolerance_rad: -0.1\n"),
                     Catch::Contains("test.yaml:3:") && Catch::Contains("picket.far_blob.bearing_tolerance_rad"));
+  CHECK_THROWS_WITH(from_yaml("picket:\n  movers:\n    min_closing_m_s: 0\n"),
+                    Catch::Contains("test.yaml:3:") && Catch::Contains("picket.movers.min_closing_m_s"));
+  CHECK_THROWS_WITH(from_yaml("picket:\n  movers:\n    min_span_s: 0.7\n"),
+                    Catch::Contains("test.yaml:3:") && Catch::Contains("picket.movers.min_span_s"));
   CHECK_THROWS_WITH(from_yaml("picket:\n  claim_expiry_s: 0\n"),
                     Catch::Contains("test.yaml:2:") && Catch::Contains("picket.claim_expiry_s"));
   CHECK_THROWS_WITH(from_yaml("picket:\n  assignment:\n    max_followers: 1.5\n"),

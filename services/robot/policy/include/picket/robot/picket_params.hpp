@@ -9,6 +9,7 @@
 #include "picket/robot/explorer.hpp"
 #include "picket/robot/far_blob.hpp"
 #include "picket/robot/local_planner.hpp"
+#include "picket/robot/mover_watch.hpp"
 #include "picket/robot/target_board.hpp"
 #include "picket/robot/wedge_escape.hpp"
 
@@ -45,6 +46,7 @@ struct PicketParams {
   AssignmentConfig assignment;      // the shared assignment rule
   WatchConfig watch;                // where a backup stands
   FarBlobConfig far_blob;           // when a blob beyond depth range is an intruder already known
+  MoverConfig movers;               // bodies moving toward the robot (sonar range rates) and yielding to them
 };
 
 }  // namespace picket::robot

@@ -12,6 +12,7 @@
 #include "picket/robot/depth_obstacles.hpp"
 #include "picket/robot/explorer.hpp"
 #include "picket/robot/local_planner.hpp"
+#include "picket/robot/mover_watch.hpp"
 #include "picket/robot/picket_params.hpp"
 #include "picket/robot/policy.hpp"
 #include "picket/robot/target_board.hpp"
@@ -50,6 +51,10 @@ class PicketPolicy : public Policy {
   const Role& role() const { return role_; }
   // escapes started so far
   unsigned escapes() const { return escape_.escapes(); }
+  // frames in which the speed was changed to let a moving body pass (MoverWatch, yield_speed)
+  unsigned yields() const { return yields_; }
+  // moving bodies it knows of now (robot frame of the last decide)
+  const std::vector<LocalMover>& movers() const { return movers_now_; }
   const PicketParams& params() const { return params_; }
 
  private:
@@ -70,6 +75,9 @@ class PicketPolicy : public Policy {
   ObstacleMemory obstacles_;
   WedgeEscape escape_;
   Explorer explorer_;
+  MoverWatch mover_watch_;
+  std::vector<LocalMover> movers_now_;
+  unsigned yields_{0};
   std::uint32_t self_id_{0};
   std::vector<PeerClaim> claims_;
   std::vector<DepthPoint> depth_points_;
