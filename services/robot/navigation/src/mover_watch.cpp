@@ -97,8 +97,16 @@ void MoverWatch::update(double sim_time_s, bool has_pose, const Pose& pose, cons
     const double qy = body.sonar_xy_m[i][1] + r * std::sin(h);
     const double lvx = rate * std::cos(h) + speed;  // over the ground, robot frame
     const double lvy = rate * std::sin(h);
-    const Mover m{pose.x_m + c * qx - s * qy, pose.y_m + s * qx + c * qy, c * lvx - s * lvy, s * lvx + c * lvy,
-                  sim_time_s};
+    Mover m{pose.x_m + c * qx - s * qy, pose.y_m + s * qx + c * qy, c * lvx - s * lvy, s * lvx + c * lvy, sim_time_s};
+    // the same body measured again: its velocity smoothed (one window's estimate moves with the
+    // robot's own speed changes), its place the newest
+    for (const Mover& o : movers_) {
+      const double age = sim_time_s - o.t_s;
+      if (std::hypot(o.x_m + o.vx_m_s * age - m.x_m, o.y_m + o.vy_m_s * age - m.y_m) > config_.merge_m) continue;
+      m.vx_m_s = o.vx_m_s + config_.velocity_gain * (m.vx_m_s - o.vx_m_s);
+      m.vy_m_s = o.vy_m_s + config_.velocity_gain * (m.vy_m_s - o.vy_m_s);
+      break;
+    }
     std::erase_if(movers_, [&](const Mover& o) {
       const double age = sim_time_s - o.t_s;
       return std::hypot(o.x_m + o.vx_m_s * age - m.x_m, o.y_m + o.vy_m_s * age - m.y_m) <= config_.merge_m;
@@ -129,7 +137,7 @@ void MoverWatch::forget_near(double x_m, double y_m, double radius_m) {
 }
 
 double yield_speed(const std::vector<LocalMover>& movers, double planned_m_s, double min_speed_m_s,
-                   double max_speed_m_s, const MoverConfig& config) {
+                   double max_speed_m_s, const MoverConfig& config, int prefer) {
   if (movers.empty() || !std::isfinite(planned_m_s)) return planned_m_s;
   // how much room the nearest approach leaves over what each mover needs (negative: too near)
   auto margin = [&](double speed) {
@@ -160,8 +168,11 @@ double yield_speed(const std::vector<LocalMover>& movers, double planned_m_s, do
     const double mv = margin(v);
     const bool safe = mv >= 0.0;
     const bool nearer = std::abs(v - planned_m_s) < std::abs(best - planned_m_s) - 1e-9;
+    // on the side chosen before (ahead of the body or behind it), while one is safe there
+    auto side_ok = [&](double x) { return prefer == 0 || (x - planned_m_s) * prefer > 0.0; };
     if (safe) {
-      if (!best_safe || nearer) {
+      const bool switch_side = best_safe && side_ok(v) && !side_ok(best);
+      if (!best_safe || switch_side || (nearer && (side_ok(v) || !side_ok(best)))) {
         best = v;
         best_safe = true;
       }

@@ -115,6 +115,8 @@ void PicketPolicy::start_over() {
   explorer_ = Explorer(params_.explorer);
   mover_watch_ = MoverWatch(params_.movers);
   movers_now_.clear();
+  yield_side_ = 0;
+  yield_at_s_ = -1e9;
   depth_points_.clear();
   assigned_id_ = 0;
   role_ = Role{};
@@ -462,8 +464,11 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
         };
         const double ahead = pc.max_speed_m_s * room(m.ahead_clearance_m);
         const double behind = pc.max_reverse_m_s * room(clearance_along(points, kPi, params_.body, pc, true));
-        const double yielded = yield_speed(movers_now_, v, -behind, ahead, params_.movers);
+        const int prefer = now - yield_at_s_ <= params_.movers.commit_s ? yield_side_ : 0;
+        const double yielded = yield_speed(movers_now_, v, -behind, ahead, params_.movers, prefer);
         if (yielded != v) {
+          yield_side_ = yielded > v ? 1 : -1;
+          yield_at_s_ = now;
           v = yielded;
           ++yields_;
         }

@@ -205,7 +205,7 @@ constexpr std::array<Key<FarBlobConfig>, 8> kFarBlobKeys{{
     {"tie_m", &FarBlobConfig::tie_m, at_least(0.0), "nearer a far blob by less than this: the lower id keeps it, m"},
 }};
 
-constexpr std::array<Key<MoverConfig>, 14> kMoverKeys{{
+constexpr std::array<Key<MoverConfig>, 16> kMoverKeys{{
     {"window_s", &MoverConfig::window_s, above(0.0), "a beam's range rate is judged over this much sim time, s"},
     {"min_span_s", &MoverConfig::min_span_s, above(0.0), "with at least this much history of one surface, s"},
     {"max_range_m", &MoverConfig::max_range_m, at_least(0.0), "echoes farther than this are not judged, m"},
@@ -221,6 +221,8 @@ constexpr std::array<Key<MoverConfig>, 14> kMoverKeys{{
     {"horizon_s", &MoverConfig::horizon_s, at_least(0.0), "a mover's motion is predicted this far ahead, s"},
     {"speed_step_m_s", &MoverConfig::speed_step_m_s, above(0.0), "candidate speeds along the axis this far apart, m/s"},
     {"merge_m", &MoverConfig::merge_m, at_least(0.0), "a mover measured this near a known one is that one, m"},
+    {"velocity_gain", &MoverConfig::velocity_gain, above_up_to(0.0, 1.0), "and its velocity moves this share toward the new one"},
+    {"commit_s", &MoverConfig::commit_s, at_least(0.0), "a yield keeps its side (ahead of the body or behind) this long, s"},
     {"exclude_m", &MoverConfig::exclude_m, at_least(0.0),
      "a mover this near a teammate or an intruder track is that body (other rules keep clear of it), m"},
 }};

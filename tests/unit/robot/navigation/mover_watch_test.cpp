@@ -222,6 +222,10 @@ TEST_CASE("yield: the planned speed stays unless a mover would come too near; th
   CHECK(pass != 0.3);
   CHECK(nearest_approach(crossing, pass, config.horizon_s) >= config.clearance_m - 0.01);
 
+  // the side chosen a moment ago wins over a nearer speed on the other side, while one is safe there
+  CHECK(yield_speed(side, 0.0, -0.2, 0.45, config, -1) < -0.1);
+  CHECK(yield_speed(side_ahead, 0.0, -0.2, 0.45, config, +1) > 0.1);
+  CHECK(yield_speed(side, 0.0, -0.2, 0.0, config, +1) < -0.1);  // nothing safe ahead: back after all
   // no speed keeps it clear (no room either way): the least bad within the room
   CHECK(yield_speed(side, 0.0, 0.0, 0.0, config) == 0.0);
   // one already nearer than the clearance: moving apart is enough

@@ -38,6 +38,8 @@ struct MoverConfig {
   double horizon_s{3.0};         // its motion is predicted this far ahead
   double speed_step_m_s{0.05};   // candidate speeds along the axis are this far apart
   double merge_m{0.7};           // a mover measured this near a known one is that one
+  double velocity_gain{0.3};     // and its velocity moves this share toward the new measurement
+  double commit_s{1.0};          // a yield keeps its side (pass ahead of the body or let it pass) this long
   double exclude_m{0.6};         // a mover this near a teammate or an intruder track is that body (kept clear of by other rules)
 };
 
@@ -89,8 +91,10 @@ class MoverWatch {
 // The speed along the robot's axis in [min_speed, max_speed] (m/s, negative: reverse) that keeps
 // every mover at least clearance_m away over horizon_s (a mover already nearer: not closer than now),
 // with the robot driving straight at that speed: `planned` itself when it does, else the one nearest
-// it that does, else the one that keeps the nearest approach largest.
+// it that does, else the one that keeps the nearest approach largest. `prefer` +1 / -1: a safe speed
+// faster / slower than planned wins over a nearer one on the other side (the side chosen a moment
+// ago: switching between passing ahead and letting pass is how one ends up in the body's way).
 double yield_speed(const std::vector<LocalMover>& movers, double planned_m_s, double min_speed_m_s,
-                   double max_speed_m_s, const MoverConfig& config);
+                   double max_speed_m_s, const MoverConfig& config, int prefer = 0);
 
 }  // namespace picket::robot

@@ -78,6 +78,8 @@ class PicketPolicy : public Policy {
   MoverWatch mover_watch_;
   std::vector<LocalMover> movers_now_;
   unsigned yields_{0};
+  int yield_side_{0};          // +1: the last yield passed ahead of a body (faster), -1: let it pass
+  double yield_at_s_{-1e9};    // when
   std::uint32_t self_id_{0};
   std::vector<PeerClaim> claims_;
   std::vector<DepthPoint> depth_points_;
