@@ -250,9 +250,9 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
   const std::vector<LocalPoint>& points = obstacles_.points();
   // bodies closing on the robot faster than a static surface could; teammates and intruders are
   // kept clear of by their own rules (their positions are known), so a mover at one of them is it
-  mover_watch_.update(now, has_pose, pose, sonar, params_.body);
   movers_now_.clear();
-  if (has_pose) {
+  if (params_.movers.clearance_m > 0.0) mover_watch_.update(now, has_pose, pose, sonar, params_.body);
+  if (has_pose && params_.movers.clearance_m > 0.0) {
     for (const PeerClaim& p : peers) {
       if (p.has_pose) mover_watch_.forget_near(p.x_m, p.y_m, params_.movers.exclude_m);
     }

@@ -195,7 +195,8 @@ TEST_CASE("movers: a mover at a teammate's or an intruder's place is forgotten; 
 
 TEST_CASE("yield: the planned speed stays unless a mover would come too near; then the nearest speed that lets it pass",
           "[navigation][movers]") {
-  const MoverConfig config;
+  MoverConfig config;
+  config.clearance_m = 0.8;  // (off by default)
   CHECK(yield_speed({}, 0.3, -0.2, 0.45, config) == 0.3);
   // a body ahead-left going away, and one far off: no change
   const std::vector<LocalMover> harmless{{{1.0, 1.0}, 0.0, 0.3}, {{3.0, -2.5}, 0.0, 0.2}};
@@ -231,10 +232,8 @@ TEST_CASE("yield: the planned speed stays unless a mover would come too near; th
   // one already nearer than the clearance: moving apart is enough
   const std::vector<LocalMover> close{{{0.0, 0.6}, 0.0, 0.0}};
   CHECK(yield_speed(close, 0.2, -0.2, 0.45, config) == 0.2);
-  // clearance 0: yielding is off
-  MoverConfig off;
-  off.clearance_m = 0.0;
-  CHECK(yield_speed(side, 0.0, -0.2, 0.45, off) == 0.0);
+  // clearance 0 (the default): yielding is off
+  CHECK(yield_speed(side, 0.0, -0.2, 0.45, MoverConfig{}) == 0.0);
 }
 
 }  // namespace picket::robot

@@ -394,9 +394,9 @@ TEST_CASE("picket: a wall straight ahead is not driven into", "[policy]") {
 TEST_CASE("picket: a body closing from the side on a robot holding at the standoff makes it drive out of the way",
           "[policy][movers]") {
   for (const bool yielding : {true, false}) {
-    INFO((yielding ? "yielding" : "yielding off (picket.movers.clearance_m 0)"));
+    INFO((yielding ? "yielding (picket.movers.clearance_m 0.8)" : "yielding off (the default)"));
     PicketParams params = still_params();
-    if (!yielding) params.movers.clearance_m = 0.0;
+    if (yielding) params.movers.clearance_m = 0.8;
     PicketPolicy policy(PolicyConfig{}, params);
     policy.observe_fleet(1, {});
     const TestFrame frame = blue_at(80, 1800);  // blue dead ahead at the standoff: holding

@@ -34,7 +34,10 @@ struct MoverConfig {
   double wall_ratio{0.65};
   double hold_s{1.5};            // a mover is predicted this long after it was last measured (it passes the side, out of the fan)
   double body_radius_m{0.35};    // the body's centre lies this far beyond its echo
-  double clearance_m{0.8};       // centre distance kept from a mover's centre (robot 0.3 + body 0.4 + margin)
+  // centre distance kept from a mover's centre (robot 0.3 + body 0.4 + margin: 0.8 was tried); 0 =
+  // no yielding, the default: measured on the moving family, yielding gave more contacts, not fewer
+  // (docs/decisions/policy.md, "Yielding to movers")
+  double clearance_m{0.0};
   double horizon_s{3.0};         // its motion is predicted this far ahead
   double speed_step_m_s{0.05};   // candidate speeds along the axis are this far apart
   double merge_m{0.7};           // a mover measured this near a known one is that one
