@@ -167,6 +167,40 @@ TEST_CASE("all_followed counts frames with every intruder followed at once", "[m
   CHECK(cov.intruders.at("green").first_detected_s.value() == Approx(0.064 * 50));
 }
 
+TEST_CASE("claims that arrive long after their frames' truth still count for those frames", "[monitor][coverage]") {
+  // a live monitor can hear a robot's first claims after the truth of 60 frames (its presence and claims
+  // writer matched late): the frames wait for them instead of settling as "not detected" after 32
+  RunMetrics m(arena_scenario());
+  auto truth = [&m](std::uint64_t k) {
+    TruthFrame f = frame(k);
+    f.bodies = {robot(1, 5.0, 5.0), intruder("blue", 8.0, 5.0), intruder("green", 15.0, 2.0)};
+    f.robots = {online(1)};
+    m.add_truth(f);
+  };
+  auto claim_of = [&m](std::uint64_t k) {
+    ClaimSample c = claim(1, k, "blue");
+    c.seq = k;
+    c.target_bearing_rad = 0.0;
+    c.target_distance_m = 2.75;
+    c.sightings = {sighting("blue", 2.75, 0.0)};
+    m.add_claim(c);
+  };
+  for (std::uint64_t k = 0; k < 60; ++k) truth(k);
+  for (std::uint64_t k = 0; k < 60; ++k) claim_of(k);
+  for (std::uint64_t k = 60; k < 200; ++k) {
+    truth(k);
+    claim_of(k);
+  }
+  const CoverageSummary cov = m.coverage().summary();
+  CHECK(cov.frames == 200);
+  CHECK(cov.intruders.at("blue").detected_frames == 200);
+  CHECK(cov.intruders.at("blue").followed_frames == 200);
+  CHECK(cov.intruders.at("blue").first_detected_s.value() == Approx(0.0));
+  // the settled series too: its first point is frame 0, detected
+  REQUIRE_FALSE(m.coverage().series().empty());
+  CHECK(m.coverage().series().front()[1] == Approx(0.5));  // mean over blue (detected) and green (never)
+}
+
 TEST_CASE("a robot pushing a wall for 20 s is wedged; one holding a standoff is not", "[monitor][stuck]") {
   RunMetrics m(arena_scenario());
   const std::uint64_t frames = 470;  // 30 s at 64 ms

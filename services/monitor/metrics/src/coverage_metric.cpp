@@ -45,7 +45,7 @@ void CoverageMetric::add_truth(const TruthFrame& t) {
     if (v.pixels >= settings_.min_visible_pixels) p.in_view.insert(v.intruder);
   }
   for (const auto& r : t.robots) {
-    if (!r.online) p.offline.insert(r.robot_id);
+    (r.online ? p.online : p.offline).insert(r.robot_id);
   }
   // in view needs no claims: counted now
   ++frames_now_;
@@ -62,7 +62,8 @@ void CoverageMetric::add_truth(const TruthFrame& t) {
   }
   cumulative_.mean_seen.push_back(names_.empty() ? kNaN : sum / static_cast<double>(names_.size()));
   pending_.push_back(std::move(p));
-  while (!pending_.empty() && pending_.front().frame + settings_.settle_frames <= t.frame) {
+  while (!pending_.empty() && pending_.front().frame + settings_.settle_frames <= t.frame &&
+         (claims_in_for(pending_.front()) || pending_.front().frame + settings_.max_settle_frames <= t.frame)) {
     settle(pending_.front(), settled_);
     series_.push_back({pending_.front().t_s, settled_.mean_detected(), settled_.mean_followed(), settled_.all_followed()});
     for (const auto& name : names_) {
@@ -81,6 +82,14 @@ void CoverageMetric::add_matched_claim(const ClaimSample& c, const TruthFrame& /
   const auto at = std::upper_bound(list.begin(), list.end(), c.frame,
                                    [](std::uint64_t f, const Attributed& x) { return f < x.frame; });
   list.insert(at, std::move(entry));
+}
+
+bool CoverageMetric::claims_in_for(const Pending& p) const {
+  for (std::uint32_t id : p.online) {
+    const auto it = claims_.find(id);
+    if (it == claims_.end() || it->second.empty() || it->second.back().frame < p.frame) return false;
+  }
+  return true;
 }
 
 void CoverageMetric::prune_claims() {

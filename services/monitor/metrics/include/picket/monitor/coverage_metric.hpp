@@ -23,7 +23,10 @@ namespace picket::monitor {
 struct CoverageSettings {
   std::uint32_t min_visible_pixels{6};   // in_view from this many truth pixels
   std::uint64_t claim_stale_frames{16};  // a claim counts for this many frames after its own
-  std::uint64_t settle_frames{32};       // frames waited for late claims before a frame is counted
+  std::uint64_t settle_frames{32};       // frames waited for late claims before a frame is counted ...
+  std::uint64_t max_settle_frames{1024};  // ... and, while an online robot's claims have not reached the
+                                          // frame yet, up to this many (a live monitor can hear a robot's
+                                          // first claims long after the truth of their frames)
   double camera_forward_m{0.05};         // camera ahead of the robot origin
 };
 
@@ -77,7 +80,11 @@ class CoverageMetric : public Metric {
     double t_s{0.0};
     std::set<std::string> in_view;
     std::set<std::uint32_t> offline;  // robots the sim calls offline in this frame
+    std::set<std::uint32_t> online;   // and online
   };
+  // whether every robot online in the frame has a claim at or after it (so no claim deciding on it is
+  // still on its way)
+  bool claims_in_for(const Pending& p) const;
   struct Attributed {
     std::uint64_t frame{0};
     std::optional<std::string> target;
