@@ -264,7 +264,8 @@ TEST_CASE("truth from a stranger on the sim's topic is refused and counted, the 
     if (st.is_object() && st.value("frames", 0) > 20) break;
     std::this_thread::sleep_for(100ms);
   }
-  REQUIRE(forged.wait_for_readers(1, std::chrono::seconds(10)));  // the monitor's truth reader
+  // the monitor's truth reader (discovery under a loaded CI machine has taken longer than 10 s)
+  REQUIRE(forged.wait_for_readers(1, std::chrono::seconds(60)));
   int sent = 0;
   for (int i = 0; i < 100; ++i, ++sent) {
     picket_msg_WorldTruth t{};
