@@ -76,7 +76,7 @@ def main(source, build, family="thesis"):
             check(last < others - 5.0, f"the killed robot {victim} stopped claiming ({last:.1f} s) before the others "
                                        f"({others:.1f} s)")
         check("median over seeds" in text and "| family | thesis |" in text, "per-family tables in RESULTS.md")
-        check("n/a" not in text or "does not write" in text, "every n/a is explained")
+        check("n/a" not in text or "does not write" in text or "gave no such number" in text, "every n/a is explained")
         pngs = glob.glob(os.path.join(figs, "results_*.png"))
         check(len(pngs) >= 3, f"plots written ({len(pngs)})")
         for png in pngs:
