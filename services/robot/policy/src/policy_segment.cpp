@@ -5,10 +5,12 @@
 #include "picket/robot/thesis_policy.hpp"
 
 namespace picket::robot {
+namespace {
 
-Segmentation ThesisPolicy::segment(const ImageView& image) const {
-  // Algorithm 2 as decide() runs it (when no obstacle is near): one pass per class of the config
-  ColourSegmenter segmenter(segmenter_.classes(), true);
+// one fresh segmenter over `classes`, with masks: the policy's own one is left as decide() left it
+template <class Classes>
+Segmentation segment_with(const Classes& classes, const ImageView& image) {
+  ColourSegmenter segmenter(classes, true);
   std::vector<ColourSighting> sightings;
   Segmentation out;
   out.image_valid = segmenter.segment(image, sightings);
@@ -17,17 +19,18 @@ Segmentation ThesisPolicy::segment(const ImageView& image) const {
   return out;
 }
 
+}  // namespace
+
+Segmentation ThesisPolicy::segment(const ImageView& image) const {
+  // Algorithm 2 as decide() runs it (when no obstacle is near): one pass per class of the config
+  return segment_with(segmenter_.classes(), image);
+}
+
 Segmentation PicketPolicy::segment(const ImageView& image) const {
   // the picket and braitenberg policies: the blob detector's per-class masks are every pixel of the class
   // (the same per-pixel test as the segmenter's, before connected components drop specks), so the
   // segmenter with the detector's classes gives them without the components and depth work
-  ColourSegmenter segmenter(detector_.classes(), true);
-  std::vector<ColourSighting> sightings;
-  Segmentation out;
-  out.image_valid = segmenter.segment(image, sightings);
-  out.classes = segmenter.classes();
-  out.masks = segmenter.masks();
-  return out;
+  return segment_with(detector_.classes(), image);
 }
 
 }  // namespace picket::robot
