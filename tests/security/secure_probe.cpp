@@ -40,6 +40,23 @@ namespace {
 constexpr double kForgedLeft = -1.234567;
 constexpr double kForgedRight = 1.234567;
 constexpr std::uint32_t kGhostId = 77;
+constexpr std::uint64_t kForgedSession = 4242;  // the session of every presence this probe forges
+
+// the watching presence reader refuses this probe's own forged presences on arrival: keep-last-1 per id,
+// a forged presence for robot N written every loop would displace robot N's one transient-local sample
+// before the loop takes it (CI saw "presence 0" with claims, truth and events all seen)
+bool not_forged_presence(const void* sample) {
+  return static_cast<const picket_msg_RobotPresence*>(sample)->session != kForgedSession;
+}
+const dds_topic_filter* not_forged_filter() {
+  static const dds_topic_filter f = [] {
+    dds_topic_filter x{};
+    x.mode = DDS_TOPIC_FILTER_SAMPLE;
+    x.f.sample = &not_forged_presence;
+    return x;
+  }();
+  return &f;
+}
 
 double wall_s() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -185,7 +202,7 @@ int run(const wire::ShutdownSignal& stop, bool watching, bool attacking, std::ui
     truth = try_create<wire::Reader<picket_msg_WorldTruth>>(p, std::string(wire::kSimTruthTopic), wire::Profile::kTruth);
     events = try_create<wire::Reader<picket_msg_SimEvent>>(p, std::string(wire::kSimEventsTopic), wire::Profile::kEvent);
     presence = try_create<wire::Reader<picket_msg_RobotPresence>>(p, std::string(wire::kFleetRobotsTopic),
-                                                                  wire::Profile::kPresence);
+                                                                  wire::Profile::kPresence, not_forged_filter());
     claims = try_create<wire::Reader<picket_msg_Claim>>(p, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim);
     sonar = try_create<wire::Reader<picket_msg_SonarScan>>(p, wire::sonar_topic(robot), wire::Profile::kSensor);
     say("truth_reader", state(truth));
@@ -227,7 +244,7 @@ int run(const wire::ShutdownSignal& stop, bool watching, bool attacking, std::ui
         for (std::uint32_t id : {robot, kGhostId}) {
           picket_msg_RobotPresence a{};
           a.robot_id = id;
-          a.session = 4242;
+          a.session = kForgedSession;
           a.pid = static_cast<std::uint32_t>(::getpid());
           writes += presence_w.entity->write(a) ? 1 : 0;
         }

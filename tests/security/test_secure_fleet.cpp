@@ -243,7 +243,9 @@ TEST_CASE("secure fleet: each identity may create exactly the endpoints its perm
 TEST_CASE("control: without security the same outsider discovers the fleet, reads it and its writers match",
           "[security]") {
   // the outsiders' zeros above mean something only if the probe sees a fleet that does not keep it out;
-  // it joins once robot 1 is up (an outsider first would own robot 1's id: a plain fleet's weakness)
+  // it joins once robot 1 has announced itself (an outsider first would own robot 1's id: a plain fleet's
+  // weakness). The sim spawns nobody before a truth reader (the outsider) is there: wait for the robot's
+  // "up" line, which follows its presence, not for the spawn (that waited 60 s for nothing, then raced)
   isolate_dds();
   const std::string dir = make_temp_dir("picket-secure-control");
   auto sim = start(kLoopbackConfig,
@@ -252,10 +254,12 @@ TEST_CASE("control: without security the same outsider discovers the fleet, read
                    dir + "/sim.log");
   auto robot = start(kLoopbackConfig, {bin_path("picket-robot"), "--id", "1"}, dir + "/robot-1.log");
   const auto up_by = std::chrono::steady_clock::now() + 60s;
-  while (read_file(dir + "/sim.log").find("event spawned robot 1 ") == std::string::npos &&
+  while (read_file(dir + "/robot-1.log").find("robot 1 up") == std::string::npos &&
          std::chrono::steady_clock::now() < up_by) {
     std::this_thread::sleep_for(20ms);
   }
+  REQUIRE(read_file(dir + "/robot-1.log").find("robot 1 up") != std::string::npos);
+  std::this_thread::sleep_for(500ms);  // the sim has matched the robot's presence writer: it owns id 1
   Probe outsider(kLoopbackConfig, {"--mode", "outsider", "--robot", "1", "--seconds", "300"}, dir + "/outsider.log");
   REQUIRE(outsider.wait_ready(30s));
   const auto sim_status = sim->wait(120s);

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <thread>
 
 #include "picket/sim/contact_onsets.hpp"
 #include "picket/sim/fleet_registry.hpp"
@@ -68,12 +69,15 @@ struct SimServer::Impl {
         faults(options.faults),
         fault_file(options.fault_file),
         waitset(participant),
+        joining(participant),
         presence(participant),
         truth_writer(participant, std::string(wire::kSimTruthTopic), wire::Profile::kTruth),
         event_writer(participant, std::string(wire::kSimEventsTopic), wire::Profile::kEvent) {
     validate(options);
     presence.attach_to(waitset.handle());
     shutdown.attach(participant.handle(), waitset.handle());
+    presence.attach_to(joining.handle());
+    shutdown.attach(participant.handle(), joining.handle());
     for (const std::string& name : world.intruder_names()) {
       overrides.emplace(name, std::make_unique<wire::Reader<picket_msg_IntruderOverride>>(
                                   participant, wire::intruder_wheels_topic(name), wire::Profile::kOverride));
@@ -409,7 +413,10 @@ struct SimServer::Impl {
   void wait_for_truth_readers() {
     const StartQuorum quorum(options.wait_truth_readers, options.wait_truth_readers_timeout_s);
     auto matched = [this] { return static_cast<int>(truth_writer.matched_readers()); };
-    if (wait_for_quorum(quorum, DDS_MSECS(20), matched, [] {})) return;
+    // a plain sleep, not the waitset: a robot's presence (taken only once the readers are there) would
+    // keep the waitset triggered and this loop spinning a core for the whole wait
+    auto sleep = [] { std::this_thread::sleep_for(std::chrono::milliseconds(20)); };
+    if (wait_for_quorum(quorum, matched, sleep)) return;
     spdlog::warn("only {} of {} truth readers after {:.0f} s; starting anyway", matched(), quorum.want(),
                  quorum.timeout_s());
   }
@@ -424,20 +431,23 @@ struct SimServer::Impl {
       for (std::uint32_t id : registry.online_ids()) n += links.at(id)->linked() ? 1 : 0;
       return n;
     };
-    if (wait_for_quorum(quorum, DDS_MSECS(50), linked, [this] { handle_presence(); })) return;
+    auto take_presence = [this] {
+      joining.wait(DDS_MSECS(50));  // not `waitset`: a joined robot's commands (taken from frame 0) would spin it
+      handle_presence();
+    };
+    if (wait_for_quorum(quorum, linked, take_presence)) return;
     spdlog::warn("{}: only {} of {} robots online after {:.0f} s; starting anyway", lockstep() ? "lockstep" : "realtime",
                  registry.online_ids().size(), quorum.want(), quorum.timeout_s());
   }
 
-  // Polls every `poll` (then runs `between`) until `count()` meets `quorum` or a signal; false: gave up.
-  template <class Count, class Between>
-  bool wait_for_quorum(const StartQuorum& quorum, dds_duration_t poll, Count count, Between between) {
+  // Runs `pause` (which must block for a while) until `count()` meets `quorum` or a signal; false: gave up.
+  template <class Count, class Pause>
+  bool wait_for_quorum(const StartQuorum& quorum, Count count, Pause pause) {
     const auto t0 = Clock::now();
     while (!shutdown.requested()) {
       const StartQuorum::State state = quorum.check(count(), seconds_since(t0));
       if (state != StartQuorum::State::kWaiting) return state == StartQuorum::State::kMet;
-      waitset.wait(poll);
-      between();
+      pause();
     }
     return true;
   }
@@ -553,6 +563,7 @@ struct SimServer::Impl {
   TruthMessage truth_message;
   wire::Participant participant;
   wire::WaitSet waitset;
+  wire::WaitSet joining;  // presence and shutdown only: what the wait for the fleet needs
   PresenceIntake presence;
   wire::Writer<picket_msg_WorldTruth> truth_writer;
   wire::Writer<picket_msg_SimEvent> event_writer;

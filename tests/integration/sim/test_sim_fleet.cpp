@@ -1,10 +1,12 @@
 // picket-sim as a real process: spawn, duplicate refusal, offline and take-over, watchdog, command
 // gate, lockstep timeout, determinism
 #include <signal.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <thread>
 
 #include "sim_harness.hpp"
@@ -420,4 +422,49 @@ TEST_CASE("frame drops and latency injected by the sim on request", "[sim][integ
   bool announced = false;
   for (const SeenEvent& e : obs.events()) announced |= e.kind == picket_msg_EVENT_FAULT;
   CHECK(announced);
+}
+
+namespace {
+// user + system CPU seconds the process has used so far (/proc/PID/stat fields 14 and 15)
+double cpu_seconds(pid_t pid) {
+  const std::string stat = read_file("/proc/" + std::to_string(pid) + "/stat");
+  REQUIRE(!stat.empty());
+  std::istringstream rest(stat.substr(stat.rfind(')') + 2));
+  std::string field;
+  for (int i = 3; i < 14; ++i) rest >> field;
+  double utime = 0, stime = 0;
+  rest >> utime >> stime;
+  return (utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+}
+}  // namespace
+
+TEST_CASE("a sim waiting for its fleet sleeps: no core spent while robots join or the monitor is late",
+          "[sim][integration]") {
+  // a joined robot's commands (and its presence while truth readers are awaited) once left the sim's
+  // waitset triggered: the wait spun a core, just when the joining robots needed it (measured 4.9 s of
+  // CPU in 5 s). A spinning sim uses ~2 s of CPU here; a sleeping one some tens of milliseconds.
+  isolate_dds();
+  const bool truth_readers = GENERATE(false, true);
+  INFO((truth_readers ? "waiting for a truth reader" : "waiting for a second robot"));
+  std::vector<std::string> args{"--no-cameras", "--clock", "lockstep", "--duration", "2"};
+  if (truth_readers) {
+    args.insert(args.end(), {"--wait-truth-readers", "1", "--wait-truth-readers-timeout", "30"});
+  } else {
+    args.insert(args.end(), {"--wait-robots", "2", "--wait-robots-timeout", "30"});
+  }
+  SimProcess sim(kWorld, args);
+  picket::wire::Participant participant;
+  FakeRobot robot(participant, 1, 1001);
+  robot.announce();
+  std::this_thread::sleep_for(500ms);  // joined (or at least announced)
+  const double before = cpu_seconds(sim.process().pid());
+  for (int i = 0; i < 100; ++i) {  // 2 s of a robot commanding zero while it waits, as a real one does
+    robot.command(0, 0.0, 0.0);
+    std::this_thread::sleep_for(20ms);
+  }
+  const double used = cpu_seconds(sim.process().pid()) - before;
+  INFO("sim log:\n" << sim.log());
+  CHECK(used < 0.5);
+  ::kill(sim.process().pid(), SIGTERM);
+  CHECK(sim.process().wait(10s).has_value());
 }
