@@ -12,12 +12,13 @@ process (configs/<name>.xml): the project's loopback config (idl/cyclonedds-loop
 <Security> section added. Each process is started with CYCLONEDDS_URI=file://<its config>.
 `add-robot` issues the identity, permissions and config of one more robot with the same authority.
 
-Rights (see docs/SECURITY.md): robot N publishes robot/N/wheels, fleet/robots and fleet/claims and
-subscribes to robot/N/sonar, robot/N/rgbd, fleet/* and sim/events; the sim publishes robot/*/sonar,
-robot/*/rgbd, sim/truth and sim/events and subscribes to robot/*/wheels, fleet/robots and
-intruder/*/wheels; the monitor subscribes to everything and publishes nothing; the bridge subscribes to
-everything and publishes robot/N/wheels only for the robots named with --drive; the recorder (the
-fleet's truth record) only reads; teleop publishes intruder/*/wheels. fleet/robots and fleet/claims are written by every robot: DDS permissions cannot tell
+Rights (see docs/SECURITY.md): robot N publishes robot/N/wheels, fleet/robots, fleet/claims and
+fleet/telemetry and subscribes to robot/N/sonar, robot/N/rgbd, fleet/robots, fleet/claims and
+sim/events; the sim publishes robot/*/sonar, robot/*/rgbd, sim/truth and sim/events and subscribes to
+robot/*/wheels, fleet/robots and intruder/*/wheels; the monitor subscribes to everything and publishes
+nothing; the bridge subscribes to everything and publishes robot/N/wheels only for the robots named
+with --drive; the recorder (the fleet's truth record) only reads; teleop publishes intruder/*/wheels.
+fleet/robots, fleet/claims and fleet/telemetry are written by every robot: DDS permissions cannot tell
 one key from another, so who may speak for robot N there is decided by the processes (identity by
 writer), not by these files.
 
@@ -56,8 +57,8 @@ class SecureError(Exception):
 def robot_rights(robot_id):
     """(publish, subscribe) topic patterns of robot `robot_id`"""
     n = str(robot_id)
-    return (["robot/%s/wheels" % n, "fleet/robots", "fleet/claims"],
-            ["robot/%s/sonar" % n, "robot/%s/rgbd" % n, "fleet/*", "sim/events"])
+    return (["robot/%s/wheels" % n, "fleet/robots", "fleet/claims", "fleet/telemetry"],
+            ["robot/%s/sonar" % n, "robot/%s/rgbd" % n, "fleet/robots", "fleet/claims", "sim/events"])
 
 
 def process_rights(name, drive_ids=()):

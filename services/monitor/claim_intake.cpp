@@ -27,7 +27,7 @@ constexpr auto kLogEvery = std::chrono::seconds(2);
 
 ClaimIntake::ClaimIntake(const wire::Participant& p)
     : presence_(p, std::string(wire::kFleetRobotsTopic), wire::Profile::kPresence),
-      claims_(p, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim, gate_.filter()),
+      claims_(p, std::string(wire::kFleetTelemetryTopic), wire::Profile::kClaim, gate_.filter()),
       worker_([this] { run(); }) {}
 
 ClaimIntake::~ClaimIntake() {

@@ -1,5 +1,5 @@
-// fleet/claims read on a thread of its own, so no claim is lost while the main loop draws video; each
-// claim is credited only when it comes from the participant that owns that robot's presence on
+// fleet/telemetry (every robot's claim of every frame) read on a thread of its own, so no claim is lost
+// while the main loop draws video; each claim is credited only when it comes from the participant that owns that robot's presence on
 // fleet/robots, and only when within bounds; the rest is counted per reason
 #pragma once
 

@@ -1,4 +1,4 @@
-// the monitor process: reads sim/truth, sim/events, fleet/claims (and, for the video, each robot's
+// the monitor process: reads sim/truth, sim/events, fleet/telemetry (and, for the video, each robot's
 // sensors), feeds the pure metrics, keeps RUN_DIR/status.json fresh, and writes the report at the end
 #pragma once
 

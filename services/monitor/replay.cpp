@@ -39,13 +39,14 @@ std::optional<std::array<std::uint8_t, 16>> guid_of(const McapChannel& c, const 
 class Replay {
  public:
   Replay(const MonitorOptions& options, scenario::Scenario scenario, std::string scenario_label,
-         const std::map<std::uint16_t, std::uint64_t>& last_heard)
+         const std::map<std::uint16_t, std::uint64_t>& last_heard, std::string_view claims_topic)
       : options_(options),
         scenario_(std::move(scenario)),
         scenario_label_(std::move(scenario_label)),
         metrics_(scenario_),
         truth_source_(kSimSilence_s, scenario_.sonar.period_s),
-        last_heard_(last_heard) {}
+        last_heard_(last_heard),
+        claims_topic_(claims_topic) {}
 
   void message(const McapChannel& c, const McapMessage& m) {
     if (first_ns_ == 0) first_ns_ = m.log_time;
@@ -54,7 +55,7 @@ class Replay {
     expire_waiting(false);
     if (c.topic == wire::kSimTruthTopic) truth(c, m);
     else if (c.topic == wire::kFleetRobotsTopic) presence(c, m);
-    else if (c.topic == wire::kFleetClaimsTopic) claim(c, m);
+    else if (c.topic == claims_topic_) claim(c, m);
     else if (c.topic == wire::kSimEventsTopic) event(c, m);
   }
 
@@ -206,6 +207,7 @@ class Replay {
   TruthSource truth_source_;
   ClaimOwnership ownership_;
   const std::map<std::uint16_t, std::uint64_t>& last_heard_;
+  std::string_view claims_topic_;  // where every decision is (fleet/telemetry; fleet/claims in older recordings)
   BelievedSim believed_;  // the believed sim's channel and participant
   std::deque<Waiting> waiting_;
   std::uint64_t first_ns_{0};
@@ -221,9 +223,11 @@ bool replay_recording(const MonitorOptions& options, const std::filesystem::path
   std::filesystem::create_directories(options.out_dir);
   // pass 1: when each writer was last heard (what DDS matching told the live monitor)
   std::map<std::uint16_t, std::uint64_t> last_heard;
+  bool has_telemetry = false;
   const recorder::McapReadResult first = recorder::read_mcap(file, [&](const McapChannel& c, const McapMessage& m) {
     auto& t = last_heard[c.id];
     t = std::max(t, m.log_time);
+    has_telemetry = has_telemetry || c.topic == wire::kFleetTelemetryTopic;
   });
   if (!first.complete) {
     spdlog::warn("{} is not closed ({}); replaying its {} messages up to the last complete chunk", file.string(),
@@ -249,7 +253,10 @@ bool replay_recording(const MonitorOptions& options, const std::filesystem::path
     label = recorded + " (as stored in " + file.string() + ")";
     spdlog::info("replay: scenario '{}' from the recording ({})", scenario.name, recorded);
   }
-  Replay replay(options, std::move(scenario), label, last_heard);
+  // every decision is on fleet/telemetry; a recording made before that topic existed has them on fleet/claims
+  const std::string_view claims_topic = has_telemetry ? wire::kFleetTelemetryTopic : wire::kFleetClaimsTopic;
+  if (!has_telemetry) spdlog::info("replay: no fleet/telemetry in {}: the claims are read from fleet/claims", file.string());
+  Replay replay(options, std::move(scenario), label, last_heard, claims_topic);
   (void)recorder::read_mcap(file, [&](const McapChannel& c, const McapMessage& m) { replay.message(c, m); });
   return replay.finish(file);
 }

@@ -198,7 +198,7 @@ int read_truth(double seconds, const std::string& out_path, picket::wire::Shutdo
   picket::wire::Participant participant;
   picket::wire::Reader<picket_msg_WorldTruth> reader(participant, std::string(picket::wire::kSimTruthTopic),
                                                      picket::wire::Profile::kTruth);
-  picket::wire::Reader<picket_msg_Claim> claims(participant, std::string(picket::wire::kFleetClaimsTopic),
+  picket::wire::Reader<picket_msg_Claim> claims(participant, std::string(picket::wire::kFleetTelemetryTopic),
                                                 picket::wire::Profile::kClaim);
   shutdown.attach(participant.handle(), reader.waitset());
   RecordFile out;

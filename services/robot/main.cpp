@@ -73,6 +73,10 @@ int main(int argc, char** argv) {
   app.add_option("--stale-limit", options.stale_limit_s,
                  "sim seconds a frame may lag the newest sim time heard before the robot slows (default 0.25)")
       ->check(positive_seconds(kMaxTimeoutS));
+  app.add_option("--claim-every", options.claim_every,
+                 "frames between this robot's claims to its teammates on fleet/claims while nothing they assign by "
+                 "changes (a change goes out at once; every frame's claim goes to fleet/telemetry; default 4)")
+      ->check(CLI::Range(1u, 1000u));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

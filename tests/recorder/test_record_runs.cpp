@@ -136,8 +136,8 @@ TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream M
   CHECK(r.data_crc_checked);
   CHECK(r.summary_crc_checked);
   CHECK(r.chunk_crcs_checked == r.chunks);
-  for (const char* t : {"sim/truth", "sim/events", "fleet/robots", "fleet/claims", "robot/1/sonar", "robot/1/rgbd",
-                        "robot/1/wheels", "robot/2/sonar", "robot/2/rgbd", "robot/2/wheels", "intruder/blue/wheels"}) {
+  for (const char* t : {"sim/truth", "sim/events", "fleet/robots", "fleet/claims", "fleet/telemetry", "robot/1/sonar",
+                        "robot/1/rgbd", "robot/1/wheels", "robot/2/sonar", "robot/2/rgbd", "robot/2/wheels", "intruder/blue/wheels"}) {
     CHECK(per_topic[t] > 0);
   }
   for (const auto& [id, c] : r.channels) {

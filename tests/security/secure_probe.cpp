@@ -1,9 +1,10 @@
 // picket-secure-probe: one participant the security tests and the bench start with a config of their
 // choice (no certificate, a foreign authority's, or one of the fleet's identities). Modes:
 // Each runs for --seconds or until SIGINT/SIGTERM, then prints its summary.
-//   watch  --robot N --seconds S   reads truth, events, presence, claims and robot N's sonar; counts what
-//                                  it sees, the participants and fleet endpoints it discovers, and the
-//                                  frames in which the sim applied the forged wheel speeds to robot N
+//   watch  --robot N --seconds S   reads truth, events, presence, claims (fleet/telemetry) and robot N's
+//                                  sonar; counts what it sees, the participants and fleet endpoints it
+//                                  discovers, and the frames in which the sim applied the forged wheel
+//                                  speeds to robot N
 //   attack --robot N --seconds S   writes forged wheel commands on robot/N/wheels, a presence for robot N
 //                                  and a ghost, and claims for robot N; reports what it could create and
 //                                  how many readers it ever matched
@@ -203,7 +204,9 @@ int run(const wire::ShutdownSignal& stop, bool watching, bool attacking, std::ui
     events = try_create<wire::Reader<picket_msg_SimEvent>>(p, std::string(wire::kSimEventsTopic), wire::Profile::kEvent);
     presence = try_create<wire::Reader<picket_msg_RobotPresence>>(p, std::string(wire::kFleetRobotsTopic),
                                                                   wire::Profile::kPresence, not_forged_filter());
-    claims = try_create<wire::Reader<picket_msg_Claim>>(p, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim);
+    // every decision of every robot (what the monitor reads; fleet/claims carries every few of them)
+    claims = try_create<wire::Reader<picket_msg_Claim>>(p, std::string(wire::kFleetTelemetryTopic),
+                                                        wire::Profile::kClaim);
     sonar = try_create<wire::Reader<picket_msg_SonarScan>>(p, wire::sonar_topic(robot), wire::Profile::kSensor);
     say("truth_reader", state(truth));
   }
@@ -334,7 +337,9 @@ int create(const std::string& name, bool writer) {
   if (ends_with("/sonar")) return create_typed<picket_msg_SonarScan>(p, name, writer);
   if (ends_with("/rgbd")) return create_typed<picket_msg_RgbdFrame>(p, name, writer);
   if (name == wire::kFleetRobotsTopic) return create_typed<picket_msg_RobotPresence>(p, name, writer);
-  if (name == wire::kFleetClaimsTopic) return create_typed<picket_msg_Claim>(p, name, writer);
+  if (name == wire::kFleetClaimsTopic || name == wire::kFleetTelemetryTopic) {
+    return create_typed<picket_msg_Claim>(p, name, writer);
+  }
   if (name == wire::kSimTruthTopic) return create_typed<picket_msg_WorldTruth>(p, name, writer);
   if (name == wire::kSimEventsTopic) return create_typed<picket_msg_SimEvent>(p, name, writer);
   std::cerr << "picket-secure-probe: no type known for topic '" << name << "'\n";

@@ -67,9 +67,14 @@ TEST_CASE("robot and monitor: a claims flood for a live robot's id and a fake id
   REQUIRE(monitor_before.count >= 20);
 
   Forger forging;
+  // on both claim topics: fleet/claims reaches the robots, fleet/telemetry the monitor's intake
   picket::wire::Writer<picket_msg_Claim> forger(forging.participant(), std::string(picket::wire::kFleetClaimsTopic),
                                                 picket::wire::Profile::kClaim);
-  REQUIRE(forger.wait_for_readers(3, 20000ms));  // robot 1, robot 2, the monitor intake
+  picket::wire::Writer<picket_msg_Claim> forger_t(forging.participant(),
+                                                  std::string(picket::wire::kFleetTelemetryTopic),
+                                                  picket::wire::Profile::kClaim);
+  REQUIRE(forger.wait_for_readers(2, 20000ms));    // robot 1, robot 2
+  REQUIRE(forger_t.wait_for_readers(1, 20000ms));  // the monitor intake
   ForgedPursuit pursuit;
   picket_msg_Claim& c = pursuit.claim();
 
@@ -100,15 +105,15 @@ TEST_CASE("robot and monitor: a claims flood for a live robot's id and a fake id
       c.sim_time_ns = static_cast<std::int64_t>(obs.truths().empty() ? 0 : obs.truths().back().sim_time_s * 1e9);
       c.robot_id = 2;
       c.session = 0x5eed;
-      written2 += forger.write(c) ? 1 : 0;
+      written2 += forger.write(c) && forger_t.write(c) ? 1 : 0;
       c.robot_id = 99;
-      written99 += forger.write(c) ? 1 : 0;
+      written99 += forger.write(c) && forger_t.write(c) ? 1 : 0;
       if (written2 % 64 == 0) break;  // yield to the poll below now and then
     }
     if (now - last5 > 50ms) {
       last5 = now;
       absurd.seq = static_cast<std::uint64_t>(written5);
-      written5 += forger.write(absurd) ? 1 : 0;
+      written5 += forger.write(absurd) && forger_t.write(absurd) ? 1 : 0;
     }
     if (now - last_poll > 20ms) {
       last_poll = now;

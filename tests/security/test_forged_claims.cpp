@@ -30,7 +30,7 @@ const std::string kWorld = forgery_world("forged_claims");
 
 struct Robot1Claims {
   explicit Robot1Claims(const picket::wire::Participant& p)
-      : reader(p, std::string(picket::wire::kFleetClaimsTopic), picket::wire::Profile::kClaim) {}
+      : reader(p, std::string(picket::wire::kFleetTelemetryTopic), picket::wire::Profile::kClaim) {}
   // robot 1's own claims (its participant is not the test's: the test writes none for robot 1 from here)
   void poll(const std::function<bool(const dds_sample_info_t&)>& genuine) {
     auto s = reader.take(256);

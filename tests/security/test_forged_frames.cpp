@@ -49,7 +49,7 @@ bool wait_answered(Observer& obs, std::uint32_t id, long n, std::chrono::seconds
 
 struct ClaimWatch {
   explicit ClaimWatch(const picket::wire::Participant& p)
-      : reader(p, std::string(picket::wire::kFleetClaimsTopic), picket::wire::Profile::kClaim) {}
+      : reader(p, std::string(picket::wire::kFleetTelemetryTopic), picket::wire::Profile::kClaim) {}
   void poll() {
     auto s = reader.take(256);
     for (std::size_t i = 0; i < s.size(); ++i) {

@@ -17,8 +17,8 @@ NS = "{https://cdds.io/config}"
 class Rights(unittest.TestCase):
     def test_robot_publishes_only_its_own_wheels_and_the_shared_fleet_topics(self):
         pub, sub = ps.process_rights("robot-7")
-        self.assertEqual(pub, ["robot/7/wheels", "fleet/robots", "fleet/claims"])
-        self.assertEqual(sub, ["robot/7/sonar", "robot/7/rgbd", "fleet/*", "sim/events"])
+        self.assertEqual(pub, ["robot/7/wheels", "fleet/robots", "fleet/claims", "fleet/telemetry"])
+        self.assertEqual(sub, ["robot/7/sonar", "robot/7/rgbd", "fleet/robots", "fleet/claims", "sim/events"])
 
     def test_sim_writes_sensors_truth_events_and_reads_wheels_presence_overrides(self):
         pub, sub = ps.process_rights("sim")

@@ -213,6 +213,8 @@ TEST_CASE("secure fleet: each identity may create exactly the endpoints its perm
     CHECK(allowed(probe("robot-3", "robot/3/wheels", "writer"), "writer"));
     CHECK(allowed(probe("robot-3", "robot/3/rgbd", "reader"), "reader"));
     CHECK(allowed(probe("robot-3", "fleet/claims", "writer"), "writer"));
+    CHECK(allowed(probe("robot-3", "fleet/telemetry", "writer"), "writer"));
+    CHECK(refused(probe("robot-3", "fleet/telemetry", "reader"), "reader"));  // the monitor's, not a robot's
   }
   {  // the monitor only reads; the sim does not drive robots
     CHECK(allowed(probe("monitor", "sim/truth", "reader"), "reader"));

@@ -36,6 +36,7 @@ std::vector<TopicSpec> fleet_topics() {
       {std::string(wire::kSimEventsTopic), &type("picket::msg::SimEvent"), wire::Profile::kEvent},
       {std::string(wire::kFleetRobotsTopic), &type("picket::msg::RobotPresence"), wire::Profile::kPresence},
       {std::string(wire::kFleetClaimsTopic), &type("picket::msg::Claim"), wire::Profile::kClaim},
+      {std::string(wire::kFleetTelemetryTopic), &type("picket::msg::Claim"), wire::Profile::kClaim},
   };
 }
 

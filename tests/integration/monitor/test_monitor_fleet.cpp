@@ -56,7 +56,7 @@ json read_json(const std::string& path) {
 struct ClaimingRobot {
   ClaimingRobot(const picket::wire::Participant& p, std::uint32_t id)
       : robot(p, id, 0x7e570000ULL + id),
-        claims(p, std::string(picket::wire::kFleetClaimsTopic), picket::wire::Profile::kClaim) {}
+        claims(p, std::string(picket::wire::kFleetTelemetryTopic), picket::wire::Profile::kClaim) {}
   FakeRobot robot;
   picket::wire::Writer<picket_msg_Claim> claims;
   std::optional<std::uint64_t> answered;

@@ -22,7 +22,7 @@ std::string scenario_path(const std::string& name) { return std::string(PICKET_S
 // every claim of every robot, by (robot, frame)
 struct ClaimLog {
   explicit ClaimLog(const picket::wire::Participant& p)
-      : reader(p, std::string(picket::wire::kFleetClaimsTopic), picket::wire::Profile::kClaim) {}
+      : reader(p, std::string(picket::wire::kFleetTelemetryTopic), picket::wire::Profile::kClaim) {}
   void poll() {
     auto s = reader.take(256);
     for (std::size_t i = 0; i < s.size(); ++i) {

@@ -13,7 +13,11 @@
 namespace picket::wire {
 
 inline constexpr std::string_view kFleetRobotsTopic = "fleet/robots";
+// teammates' coordination: each robot's claim on every few frames and at once when it changes (robots read it)
 inline constexpr std::string_view kFleetClaimsTopic = "fleet/claims";
+// the same claims, one per frame decided: the record of every decision (the monitor, recorder and probe
+// read it; robots do not, so its cost grows with the fleet, not with its square)
+inline constexpr std::string_view kFleetTelemetryTopic = "fleet/telemetry";
 inline constexpr std::string_view kSimTruthTopic = "sim/truth";
 inline constexpr std::string_view kSimEventsTopic = "sim/events";
 

@@ -68,8 +68,10 @@ struct RobotNode::Impl {
         rgbd(participant, wire::rgbd_topic(options.robot_id), wire::Profile::kSensor),
         wheels(participant, wire::wheels_topic(options.robot_id), wire::Profile::kCommand),
         claims(participant, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim),
+        telemetry(participant, std::string(wire::kFleetTelemetryTopic), wire::Profile::kClaim),
         fleet_claims(participant, std::string(wire::kFleetClaimsTopic), wire::Profile::kClaim, gate.filter()),
-        freshness(FreshnessConfig{options.stale_limit_s, std::max(options.stale_stop_s, options.stale_limit_s), 2.0}) {
+        freshness(FreshnessConfig{options.stale_limit_s, std::max(options.stale_stop_s, options.stale_limit_s), 2.0}),
+        cadence(options.claim_every) {
     sonar.attach_to(waitset.handle());
     events.attach_to(waitset.handle());
     shutdown.attach(participant.handle(), waitset.handle());
@@ -114,14 +116,19 @@ struct RobotNode::Impl {
     ClaimContext ctx;
     ctx.robot_id = options.robot_id;
     ctx.session = session;
-    ctx.seq = claims_sent++;
+    ctx.seq = telemetry_sent++;
     ctx.mode = mode;
     ctx.wheels = sent;
     ctx.decision_us = decision_us;
     ctx.stale_frames = freshness.stale_frames();
     ctx.refused = refusals();
     const ClaimSample c(d, scan, view, ctx);
-    claims.write(c.sample());
+    telemetry.write(c.sample());  // every decision, for the monitor's record
+    if (!cadence.due(gist_of(c.sample()))) return;
+    // to the teammates: the same claim, numbered in its own sequence (their credited share stays exact)
+    picket_msg_Claim to_team = c.sample();  // shares c's buffers, which outlive the write
+    to_team.seq = claims_sent++;
+    claims.write(to_team);
   }
 
   // what this robot refused so far, as its claims carry it
@@ -513,7 +520,7 @@ struct RobotNode::Impl {
     // the zero command and the last claim reach the sim, the teammates and the monitor before the participant
     // goes (as the sim does at its exit); a reader that is gone cannot acknowledge, so each wait is bounded
     const bool wheels_acked = wheels.wait_for_acks(kExitAckTimeout);
-    const bool claims_acked = claims.wait_for_acks(kExitAckTimeout);
+    const bool claims_acked = claims.wait_for_acks(kExitAckTimeout) && telemetry.wait_for_acks(kExitAckTimeout);
     if (!wheels_acked || !claims_acked) {
       spdlog::warn("at exit, not every reader acknowledged within {} s: zero command {}, last claims {}",
                    kExitAckTimeout / DDS_NSECS_IN_SEC, wheels_acked ? "acked" : "not acked",
@@ -538,9 +545,11 @@ struct RobotNode::Impl {
   wire::Reader<picket_msg_SonarScan> sonar;
   wire::Reader<picket_msg_RgbdFrame> rgbd;
   wire::Writer<picket_msg_WheelCommand> wheels;
-  wire::Writer<picket_msg_Claim> claims;
+  wire::Writer<picket_msg_Claim> claims;     // fleet/claims: to the teammates, at the cadence's pace
+  wire::Writer<picket_msg_Claim> telemetry;  // fleet/telemetry: every frame's claim, for the monitor
   wire::Reader<picket_msg_Claim> fleet_claims;
   FrameFreshness freshness;
+  ClaimCadence cadence;  // when this frame's claim also goes to the teammates
   FrameSource source;
   RefusalLog refusal_log;
   std::map<std::uint32_t, Credited> credited;  // per teammate, its current session
@@ -558,7 +567,8 @@ struct RobotNode::Impl {
   std::uint64_t image_frame{0};
   bool has_image{false};
   std::uint64_t frames_answered{0};
-  std::uint64_t claims_sent{0};
+  std::uint64_t claims_sent{0};     // on fleet/claims (its seq)
+  std::uint64_t telemetry_sent{0};  // on fleet/telemetry (its seq)
   std::optional<std::string> last_target;
 };
 

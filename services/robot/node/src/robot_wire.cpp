@@ -72,6 +72,16 @@ PeerClaim peer_from_wire(const picket_msg_Claim& c) {
   return p;
 }
 
+ClaimGist gist_of(const picket_msg_Claim& c) {
+  ClaimGist g;
+  g.mode = static_cast<int>(c.mode);
+  g.target = std::string(wire::view(c.target));
+  g.has_pose = finite_pose(c.has_pose, c.x_m, c.y_m, c.yaw_rad);
+  for (const picket_msg_Sighting& s : wire::view(c.sightings)) g.seen.emplace_back(wire::view(s.intruder));
+  std::sort(g.seen.begin(), g.seen.end());
+  return g;
+}
+
 std::optional<std::string> claim_malformed(const picket_msg_Claim& c, std::span<const std::string> classes) {
   if (c.frame > kMaxClaimFrame) return "frame " + std::to_string(c.frame) + " is absurd";
   if (c.sim_time_ns < 0 || c.sim_time_ns > kMaxClaimSimTimeNs) {

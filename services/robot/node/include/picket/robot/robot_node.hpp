@@ -23,6 +23,8 @@ struct NodeOptions {
   double stale_limit_s{0.25};                 // a frame this far behind the newest sim time heard is stale
   double stale_stop_s{0.5};                   // stale frames slow the robot down to zero at this age
   double startup_check_s{0.2};                // how long to look for a live owner of the same id
+  std::uint32_t claim_every{4};               // a claim to teammates (fleet/claims) on every n-th frame at
+                                              // least, and at once on a change (ClaimCadence); >= 1
   std::vector<std::string> colour_classes;    // this robot's intruder classes: teammates' claims naming
                                               // another are refused (claims_malformed); empty: not checked
 };

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "picket/robot/claim_cadence.hpp"
 #include "picket/robot/fleet_view.hpp"
 #include "picket/robot/image_view.hpp"
 #include "picket/robot/policy.hpp"
@@ -26,6 +27,8 @@ ImageView view_from_wire(const picket_msg_RgbdFrame& sample);
 double sim_seconds(std::int64_t sim_time_ns);
 // a teammate's claim as the brain sees it
 PeerClaim peer_from_wire(const picket_msg_Claim& sample);
+// what teammates assign by, of one of our claims (ClaimCadence: when it goes to fleet/claims)
+ClaimGist gist_of(const picket_msg_Claim& sample);
 // Why a teammate's claim, though from that teammate's own participant, is not believed: an absurd
 // frame number (beyond 2^40: 35 years at 1 kHz) or sim time (negative, or beyond 10^7 s), a mode the
 // IDL does not have, more sightings than the wire allows, or a target / sighting name that is not

@@ -34,7 +34,8 @@ struct PursuitParams {
 // everything the picket policy is built from
 struct PicketParams {
   PursuitParams pursuit;            // standoff and search
-  double claim_expiry_s{0.4};       // a teammate's claim older than this (sim time, ~6 periods) is dead
+  double claim_expiry_s{0.8};       // a teammate's claim older than this (sim time) is dead: about 3 of the
+                                    // node's periodic claims (every 4th frame, 0.26 s), so one late is no death
   double teammate_radius_m{0.3};    // a teammate's body, kept clear of like an obstacle
   double teammate_horizon_m{3.0};   // teammates farther than this are not obstacles
   BlobDetectorConfig blobs;         // specks, depth percentile
