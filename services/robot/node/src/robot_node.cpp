@@ -502,6 +502,8 @@ struct RobotNode::Impl {
     command(last_answered, 0.0, 0.0);
     spdlog::info("stopping on signal {} after {} frames; sent a zero command", shutdown.signal_number(),
                  frames_answered);
+    spdlog::info("claims: {} on fleet/telemetry, {} to teammates on fleet/claims (every {} frames and on a change)",
+                 telemetry_sent, claims_sent, cadence.every());
     const auto claims_refused_total = claims_refused[0] + claims_refused[1] + claims_refused[2] + claims_refused[3];
     if (claims_refused_total > 0) {
       spdlog::info("teammate claims refused: not_owner {}, no_presence {}, unknown_writer {}, malformed {}",
