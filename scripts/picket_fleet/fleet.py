@@ -81,9 +81,13 @@ def start_robot(run, procs, robot_id, argv=None, pose=None):
                          "robot", robot_id, ns, cfg)
 
 
-# the sim is the world's clock: every robot waits for its frames, so it runs ahead of them on a busy host
-SIM_NICE = -10
-RECORDER_NICE = -5  # the truth record: what every health check and invariant reads
+# the sim is the world's clock: every robot waits for its frames, so it runs ahead of them on a busy host.
+# Each process is an autogroup of its own and CFS weighs the groups: at -10 (weight 9548 against 1024 per
+# robot) the sim got 9548 / (9548 + 64 x 1024) = 13 % of the machine with 64 busy robots, a quarter of a
+# core, and ran at 0.46x (measured: its main thread runnable in 20 of 20 samples); at -20 (88761) it gets
+# up to 57 % of 2 cores with 64 robots, 40 % with 128, more than it uses
+SIM_NICE = -20
+RECORDER_NICE = -10  # the truth record: what every health check and invariant reads
 
 
 def _priority_note(rec, what):
