@@ -92,10 +92,19 @@ def live_records(procs):
     return [p for p in last.values() if state_of(p) in LIVE]
 
 
-def fleet_env(meta, config_path=None):
+# processes that only read what many write (truth, every robot's telemetry, sensors for the bridge): their
+# readers offer no multicast address (Cyclone's AllowMulticast spdp: multicast for discovery only), so
+# writers send them unicast; multicast data would otherwise reach every process of the fleet, each robot
+# taking in and dropping the truth and every teammate's telemetry
+UNICAST_READER_KINDS = ("monitor", "recorder", "mcap", "ros2_bridge")
+
+
+def fleet_env(meta, config_path=None, kind=None):
     env = dict(os.environ)
     env["CYCLONEDDS_URI"] = "file://" + (config_path or DDS_CONFIG)
     env["PICKET_DDS_TAG"] = meta["dds_tag"]
+    if kind in UNICAST_READER_KINDS and "PICKET_DDS_MULTICAST" not in os.environ:
+        env["PICKET_DDS_MULTICAST"] = "spdp"
     return env
 
 
@@ -144,7 +153,7 @@ def start_process(run, procs, name, argv, kind, robot_id=None, netns=None, dds_c
     log_offset = log.seek(0, os.SEEK_END)
     full = (["ip", "netns", "exec", netns] if netns else []) + argv
     p = subprocess.Popen(full, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                         env=fleet_env(procs["meta"], dds_config), start_new_session=True, cwd=run,
+                         env=fleet_env(procs["meta"], dds_config, kind), start_new_session=True, cwd=run,
                          preexec_fn=_at_nice(nice) if nice < 0 else None)
     log.close()
     bin_name = os.path.basename(argv[0])

@@ -288,6 +288,9 @@ TEST_CASE("picket: in the thesis world both intruders are followed at once withi
       if (b && g) ++frames_both;
     }
   }
+  std::string heard;
+  for (const auto& [id, frames] : run.claims.claims) heard += " robot " + std::to_string(id) + ": " + std::to_string(frames.size());
+  INFO("claims heard per robot, of " << time_of.size() << " truth frames:" << heard);
   INFO("first robot out of the passage at " << exit_s << " s; both followed from " << both_s << " s; both followed in "
                                             << frames_both << " of " << frames_after << " frames since");
   REQUIRE(both_s > 0.0);
