@@ -1,5 +1,9 @@
-// the bridge's loop: sim frames and truth in (fleet side), ROS 2 samples out (ROS side); with --drive,
-// cmd_vel in (ROS side) and robot N's wheel commands out (fleet side), one answering each of its frames
+// the bridge: sim frames and truth in (fleet side), ROS 2 samples out (ROS side); with --drive, cmd_vel in
+// (ROS side) and robot N's wheel commands out (fleet side), one answering each of its frames.
+// Threads: a robot's sonar scans and RGB-D frames are converted and written in a data-available listener,
+// on the Cyclone receive thread that delivered them (no hand-over to another thread, whose wake-up is what
+// a loaded machine delays; robots are not queued behind each other in one loop). The main loop takes
+// truth, events and cmd_vel, creates robots and reports. What both touch is atomic or under a mutex.
 #include "picket/ros2_bridge/bridge.hpp"
 
 #include <spdlog/spdlog.h>
@@ -10,7 +14,9 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <atomic>
 #include <map>
+#include <mutex>
 #include <random>
 #include <thread>
 #include <vector>
@@ -80,20 +86,21 @@ class RosWriter : public wire::Entity {
   }
   bool write(const T& sample) noexcept {
     if (dds_write(handle_, &sample) < 0) {
-      ++failed_;
+      failed_.fetch_add(1, std::memory_order_relaxed);
       return false;
     }
-    ++written_;
+    written_.fetch_add(1, std::memory_order_relaxed);
     return true;
   }
-  std::uint64_t written() const { return written_; }
-  std::uint64_t failed() const { return failed_; }
+  // read by the main loop's summary while a listener writes
+  std::uint64_t written() const { return written_.load(std::memory_order_relaxed); }
+  std::uint64_t failed() const { return failed_.load(std::memory_order_relaxed); }
 
  private:
   std::string name_;
   wire::Entity topic_;
-  std::uint64_t written_{0};
-  std::uint64_t failed_{0};
+  std::atomic<std::uint64_t> written_{0};
+  std::atomic<std::uint64_t> failed_{0};
 };
 
 // one robot's readers on the fleet side and writers on the ROS side
@@ -118,6 +125,7 @@ struct RobotBridge {
   }
 
   std::uint32_t id;
+  void* owner{nullptr};  // the Bridge::Impl whose listeners take this robot's samples
   wire::Reader<picket_msg_SonarScan> sonar;
   wire::Reader<picket_msg_RgbdFrame> rgbd;
   std::vector<std::unique_ptr<RosWriter<ros2::Range>>> ranges;
@@ -126,9 +134,11 @@ struct RobotBridge {
   RosWriter<ros2::Image> depth;
   RosWriter<ros2::CameraInfo> depth_info;
   RosWriter<ros2::Odometry> odom;
-  std::uint64_t scans{0};
-  std::uint64_t frames{0};
-  std::uint64_t malformed{0};  // RGB-D frames whose buffers do not match their size: not published
+  // written by the listeners, read by the summary
+  std::atomic<std::uint64_t> scans{0};
+  std::atomic<std::uint64_t> frames{0};
+  std::atomic<std::uint64_t> malformed{0};  // RGB-D frames whose buffers do not match their size: not published
+  bool listening{false};                    // main thread only
 };
 
 // why a fleet-side sample was not bridged
@@ -170,6 +180,7 @@ struct Bridge::Impl {
         tf_static(ros.handle(), dds_topic("tf_static"), true),
         clock(ros.handle(), dds_topic("clock")),
         statics(options.sensors) {
+    for (auto& n : fleet_refused) n.store(0, std::memory_order_relaxed);
     truth.attach_to(waitset.handle());
     events.attach_to(waitset.handle());
     shutdown.attach(fleet.handle(), waitset.handle());
@@ -192,18 +203,56 @@ struct Bridge::Impl {
     }
   }
 
-  // the bridge of robot `id`, created when first seen
+  // every listener is gone before any member they use (writers, mutexes, options) is
+  ~Impl() { unlisten_all(); }
+
+  // the bridge of robot `id`, created when first seen (main thread only)
   RobotBridge& robot(std::uint32_t id) {
     auto it = robots.find(id);
     if (it != robots.end()) return *it->second;
     auto r = std::make_unique<RobotBridge>(fleet, ros.handle(), id);
-    r->sonar.attach_to(waitset.handle());
-    r->rgbd.attach_to(waitset.handle());
+    r->owner = this;
     // its sensors' poses on /tf_static: the latched message grows by this robot's transforms
     statics.add_robot(id, last_sim_ns);
     tf_static.write(statics.message());
     spdlog::info("robot {}: bridging to rt/{}/...", id, robot_name(id, "").substr(0, robot_name(id, "").size() - 1));
-    return *robots.emplace(id, std::move(r)).first->second;
+    RobotBridge& rb = *robots.emplace(id, std::move(r)).first->second;
+    if (listening) listen(rb);
+    return rb;
+  }
+
+  // ---- the sensor listeners (Cyclone's receive threads; Cyclone runs one reader's listener at a time)
+  static void on_sonar(dds_entity_t, void* arg) {
+    auto* rb = static_cast<RobotBridge*>(arg);
+    static_cast<Impl*>(rb->owner)->take_sonar(*rb);
+  }
+  static void on_rgbd(dds_entity_t, void* arg) {
+    auto* rb = static_cast<RobotBridge*>(arg);
+    static_cast<Impl*>(rb->owner)->take_rgbd(*rb);
+  }
+  // set only once the RobotBridge is whole (a listener set in its constructor could run before its writers
+  // exist) and, with --drive, once the robot's ownership is settled (run())
+  void listen(RobotBridge& rb) {
+    for (auto [reader, fn] : {std::pair{rb.sonar.handle(), &on_sonar}, std::pair{rb.rgbd.handle(), &on_rgbd}}) {
+      dds_listener_t* l = dds_create_listener(&rb);
+      dds_lset_data_available(l, fn);
+      const dds_return_t rc = dds_set_listener(reader, l);
+      dds_delete_listener(l);
+      wire::check(rc, "dds_set_listener", "robot " + std::to_string(rb.id));
+    }
+    rb.listening = true;
+    // what arrived before is taken with the next sample (taking it here would race the listener on the
+    // reader's identity cache)
+  }
+  // dds_set_listener(nullptr) returns once a call in progress has finished
+  void unlisten_all() noexcept {
+    for (auto& [id, rb] : robots) {
+      if (!rb->listening) continue;
+      (void)dds_set_listener(rb->sonar.handle(), nullptr);
+      (void)dds_set_listener(rb->rgbd.handle(), nullptr);
+      rb->listening = false;
+    }
+    listening = false;
   }
 
   // ---- identity: frames and truth count only from the sim (the participant writing sim/truth)
@@ -220,19 +269,26 @@ struct Bridge::Impl {
     }
     return false;
   }
+  // the followed sim, for the listeners (the main loop is the only writer of `sim`)
+  std::optional<wire::Guid> followed_sim() const {
+    std::lock_guard lock(sim_mutex);
+    return sim;
+  }
   template <class T>
   bool from_sim(const wire::Reader<T>& reader, const dds_sample_info_t& info) {
     const auto sender = sender_of(reader, info);
+    const auto followed = followed_sim();
     std::optional<FleetRefusal> why;
     if (!sender) {
       why = FleetRefusal::kUnknownWriter;
-    } else if (!sim) {
+    } else if (!followed) {
       why = FleetRefusal::kBeforeSim;
-    } else if (*sender != *sim) {
+    } else if (*sender != *followed) {
       why = FleetRefusal::kNotTheSim;
     }
     if (!why) return true;
-    ++fleet_refused[static_cast<std::size_t>(*why)];
+    fleet_refused[static_cast<std::size_t>(*why)].fetch_add(1, std::memory_order_relaxed);
+    std::lock_guard lock(refusal_log_mutex);
     if (wall_s() - refusal_logged_s >= options.report_period_s) {
       refusal_logged_s = wall_s();
       spdlog::warn("refused a sample on {} ({}; from participant {}): only the simulator's are bridged",
@@ -250,6 +306,7 @@ struct Bridge::Impl {
       const auto sender = sender_of(truth, samples.info(i));
       if (sender && (!sim || (*sender != *sim && !sim_alive()))) {
         spdlog::info("{} the simulator participant {}", sim ? "following a new" : "following", wire::guid_text(*sender));
+        std::lock_guard lock(sim_mutex);
         sim = sender;
       }
       if (!from_sim(truth, samples.info(i))) continue;
@@ -274,7 +331,7 @@ struct Bridge::Impl {
       if (options.drive && rb.id == *options.drive) answer(s.frame);
       const SonarMessages m(s, options.sensors.sonar);
       for (std::size_t k = 0; k < kSonars; ++k) rb.ranges[k]->write(m.ranges[k]);
-      ++rb.scans;
+      rb.scans.fetch_add(1, std::memory_order_relaxed);
     }
   }
 
@@ -284,14 +341,14 @@ struct Bridge::Impl {
       if (!samples.info(i).valid_data || !from_sim(rb.rgbd, samples.info(i))) continue;
       const CameraMessages m(samples[i]);
       if (!m.ok()) {
-        if (++rb.malformed == 1) spdlog::warn("not published: {}", m.error());
+        if (rb.malformed.fetch_add(1, std::memory_order_relaxed) == 0) spdlog::warn("not published: {}", m.error());
         continue;
       }
       rb.image.write(m.color);
       rb.info.write(m.info);
       rb.depth.write(m.depth);
       rb.depth_info.write(m.info);
-      ++rb.frames;
+      rb.frames.fetch_add(1, std::memory_order_relaxed);
     }
   }
 
@@ -375,6 +432,7 @@ struct Bridge::Impl {
         }
         continue;
       }
+      std::lock_guard lock(drive_mutex);
       left = w.left_rad_s;
       right = w.right_rad_s;
       last_twist = Clock::now();
@@ -386,8 +444,10 @@ struct Bridge::Impl {
   }
 
   // the standing wheel speeds: the newest Twist's while younger than the cmd_vel timeout, else zero (the
-  // sim's watchdog stops the wheels on top of this when the bridge itself goes silent)
+  // sim's watchdog stops the wheels on top of this when the bridge itself goes silent); on the driven
+  // robot's sonar listener
   void answer(std::uint64_t frame) {
+    std::lock_guard lock(drive_mutex);
     const bool fresh = has_twist && std::chrono::duration<double>(Clock::now() - last_twist).count() <=
                                         options.cmd_vel_timeout_s;
     if (!fresh && has_twist) {
@@ -396,6 +456,7 @@ struct Bridge::Impl {
     }
     command(frame, fresh ? left : 0.0, fresh ? right : 0.0);
   }
+  // under drive_mutex
   void command(std::uint64_t frame, double l, double r) {
     picket_msg_WheelCommand c{};
     c.robot_id = *options.drive;
@@ -414,15 +475,15 @@ struct Bridge::Impl {
     reported_s = wall_s();
     std::uint64_t scans = 0, frames = 0, failed = tf.failed() + tf_static.failed() + clock.failed(), malformed = 0;
     for (const auto& [id, r] : robots) {
-      scans += r->scans;
-      frames += r->frames;
+      scans += r->scans.load(std::memory_order_relaxed);
+      frames += r->frames.load(std::memory_order_relaxed);
       failed += r->failed_writes();
-      malformed += r->malformed;
+      malformed += r->malformed.load(std::memory_order_relaxed);
     }
     spdlog::info("{}robots {}, sonar scans {}, camera frames {}, tf {}, failed ROS writes {}, malformed frames {}, "
                  "refused fleet samples: not_the_sim {} before_sim {} unknown_writer {}",
                  final_line ? "final: " : "", robots.size(), scans, frames, tf.written(), failed, malformed,
-                 fleet_refused[0], fleet_refused[1], fleet_refused[2]);
+                 fleet_refused[0].load(), fleet_refused[1].load(), fleet_refused[2].load());
     if (options.drive) {
       spdlog::info("{}cmd_vel for robot {}: accepted {}, saturated {}, refused non_finite {}, absurd {}; foreign events {}",
                    final_line ? "final: " : "", *options.drive, twists[0], twists[1], twists[2], twists[3], foreign_events);
@@ -441,18 +502,21 @@ struct Bridge::Impl {
                    robot_name(*options.drive, "cmd_vel"));
     }
     spdlog::info("bridging fleet domain {} to ROS_DOMAIN_ID {}", options.fleet_domain, options.ros_domain);
+    listening = true;
+    for (auto& [id, r] : robots) listen(*r);
     while (!shutdown.requested()) {
       (void)dds_waitset_wait(waitset.handle(), nullptr, 0, DDS_MSECS(100));
-      if (auto code = check_events()) return *code;
+      if (auto code = check_events()) {
+        unlisten_all();
+        return *code;
+      }
       if (options.drive) take_cmd_vel();
       take_truth();
-      for (auto& [id, r] : robots) {
-        take_rgbd(*r);
-        take_sonar(*r);
-      }
       report(false);
     }
+    unlisten_all();  // no frame is answered after the last zero command
     if (options.drive) {
+      std::lock_guard lock(drive_mutex);
       command(last_answered, 0.0, 0.0);
       (void)wheels->wait_for_acks(DDS_MSECS(500));
     }
@@ -474,10 +538,14 @@ struct Bridge::Impl {
   StaticTransforms statics;
   std::int64_t last_sim_ns{0};  // the newest truth frame's sim time (stamps the static transforms)
   std::map<std::uint32_t, std::unique_ptr<RobotBridge>> robots;
-  std::optional<wire::Guid> sim;
-  std::array<std::uint64_t, kFleetRefusalCount> fleet_refused{};
+  bool listening{false};  // robots' listeners are set (run() has started); main thread only
+  mutable std::mutex sim_mutex;
+  std::optional<wire::Guid> sim;  // written by the main loop under sim_mutex
+  std::array<std::atomic<std::uint64_t>, kFleetRefusalCount> fleet_refused;
+  std::mutex refusal_log_mutex;
   double refusal_logged_s{-1e300};
-  // driving
+  // driving (the standing command: cmd_vel writes it on the main loop, the sonar listener answers with it)
+  std::mutex drive_mutex;
   const DiffDrive drive_base{pioneer_drive()};
   std::uint64_t session{0};
   std::optional<wire::Reader<picket_msg_RobotPresence>> presence_reader;
