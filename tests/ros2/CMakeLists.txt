@@ -34,3 +34,9 @@ target_compile_definitions(test_ros2_fastdds PRIVATE
   PICKET_FASTDDS_PROFILE="${PROJECT_SOURCE_DIR}/idl/ros2/fastdds-loopback.xml"
   PICKET_ROS2_CONFIG_PATH="${PROJECT_SOURCE_DIR}/idl/ros2/cyclonedds-ros2-loopback.xml")
 add_dependencies(test_ros2_fastdds picket-sim picket-ros2-bridge picket-ros2-fastdds-peer)
+# `picket up --ros2` starts a whole fleet: the truth probe, the monitor and a robot beside the sim
+foreach(t picket-robot picket-monitor picket-probe)
+  if(TARGET ${t})
+    add_dependencies(test_ros2_fastdds ${t})
+  endif()
+endforeach()

@@ -2,17 +2,21 @@
 // participant (picket-ros2-fastdds-peer, the shipped loopback profile) that receives the bridge's colour
 // and depth images and a sonar Range and drives robot 1 through cmd_vel; the robot moves in the sim's truth.
 // And a late-joining ROS-side reader (tf2's static listener QoS) still gets /tf_static, the scenario's camera
-// mount in it.
+// mount in it. And `picket up --ros2` / `picket down` start and stop the bridge with a fleet.
 #include <catch2/catch.hpp>
 #include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "picket/ros2/types.hpp"
 #include "picket/wire/participant.hpp"
@@ -180,4 +184,100 @@ TEST_CASE("the bridge refuses the fleet's own DDS domain as its ROS domain", "[r
   REQUIRE(status);
   CHECK(*status == 2);
   CHECK_THAT(read_file(dir + "/bridge.log"), Catch::Contains("the fleet's own DDS domain"));
+}
+
+namespace {
+// `scripts/picket ARGS...` with runs under `runs_dir` and ROS_DOMAIN_ID set; exit status and output
+std::pair<int, std::string> picket_cli(const std::string& runs_dir, int ros_domain, std::vector<std::string> args) {
+  const std::string out = runs_dir + "/cli.out";
+  std::vector<std::string> argv{"/usr/bin/env", "PICKET_RUNS_DIR=" + runs_dir,
+                                "PICKET_BUILD_DIR=" + std::string(PICKET_BINARY_DIR),
+                                "ROS_DOMAIN_ID=" + std::to_string(ros_domain), "bash",
+                                std::string(PICKET_SOURCE_DIR) + "/scripts/picket"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  ChildProcess p(argv, out);
+  const auto st = p.wait(180s);
+  return {st.value_or(-1), read_file(out)};
+}
+}  // namespace
+
+TEST_CASE("picket up --ros2 starts the bridge beside the fleet, a ROS reader hears it, picket down stops it",
+          "[ros2][integration]") {
+  isolate_dds();
+  const std::string runs = make_temp_dir("picket-ros2-cli");
+  const std::string world = runs + "/ros2_cli.yaml";
+  {
+    std::ofstream(world) << kWorld;
+  }
+  const int fleet = static_cast<int>(picket::wire::domain_from_env());
+  // the fleet's own domain is refused before anything starts, naming the variable to move
+  {
+    auto [st, out] = picket_cli(runs, fleet, {"up", "--scenario", world, "--robots", "1", "--duration", "0", "--ros2",
+                                              "--no-video"});
+    CHECK(st != 0);
+    CHECK_THAT(out, Catch::Contains("is the fleet's own DDS domain"));
+  }
+  const int ros_domain = ros_domain_for_test();
+  struct Down {
+    std::string runs;
+    int domain;
+    ~Down() {
+      try {
+        picket_cli(runs, domain, {"down", "--force"});
+      } catch (...) {
+      }
+    }
+  } down{runs, ros_domain};
+  {
+    auto [st, out] = picket_cli(runs, ros_domain, {"up", "--scenario", world, "--robots", "1", "--duration", "0",
+                                                   "--ros2", "--no-video"});
+    REQUIRE(st == 0);
+    CHECK_THAT(out, Catch::Contains("ROS 2 bridge in ROS_DOMAIN_ID " + std::to_string(ros_domain)));
+  }
+  {
+    auto [st, out] = picket_cli(runs, ros_domain, {"status"});
+    CHECK(st == 0);
+    CHECK_THAT(out, Catch::Contains("ros2"));
+  }
+  // a ROS default subscriber (reliable, volatile) in that domain gets robot 1's front-left sonar
+  {
+    const dds_entity_t domain = dds_create_domain(static_cast<dds_domainid_t>(ros_domain),
+                                                  "file://" PICKET_ROS2_CONFIG_PATH);
+    REQUIRE(domain > 0);
+    const dds_entity_t ros = dds_create_participant(static_cast<dds_domainid_t>(ros_domain), nullptr, nullptr);
+    REQUIRE(ros > 0);
+    dds_qos_t* q = dds_create_qos();
+    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+    const dds_entity_t topic = dds_create_topic(ros, picket::wire::TypeSupport<picket::ros2::Range>::descriptor(),
+                                                "rt/robot_1/sonar/so0", q, nullptr);
+    REQUIRE(topic > 0);
+    const dds_entity_t reader = dds_create_reader(ros, topic, q, nullptr);
+    dds_delete_qos(q);
+    REQUIRE(reader > 0);
+    std::string frame;
+    const auto deadline = std::chrono::steady_clock::now() + 20s;
+    while (frame.empty() && std::chrono::steady_clock::now() < deadline) {
+      void* ptr = nullptr;
+      dds_sample_info_t info;
+      if (dds_take(reader, &ptr, &info, 1, 1) == 1) {
+        if (info.valid_data) frame = static_cast<const picket::ros2::Range*>(ptr)->header.frame_id;
+        (void)dds_return_loan(reader, &ptr, 1);
+      } else {
+        std::this_thread::sleep_for(20ms);
+      }
+    }
+    CHECK(frame == "robot_1/so0");
+    (void)dds_delete(ros);
+    (void)dds_delete(domain);
+  }
+  {
+    auto [st, out] = picket_cli(runs, ros_domain, {"down"});
+    CHECK(st == 0);
+  }
+  // picket down stopped the bridge with the fleet: its final summary line is in its log
+  std::string log;
+  for (const auto& e : std::filesystem::directory_iterator(runs)) {
+    if (std::filesystem::exists(e.path() / "logs" / "ros2.log")) log = read_file((e.path() / "logs" / "ros2.log").string());
+  }
+  CHECK_THAT(log, Catch::Contains("final: robots 1"));
 }
