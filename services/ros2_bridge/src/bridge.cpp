@@ -11,10 +11,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <bit>
 #include <chrono>
 #include <cmath>
-#include <atomic>
 #include <map>
 #include <mutex>
 #include <random>
