@@ -3,6 +3,7 @@ picket_add_test(NAME test_robot
   SOURCES
     coordination/assignment_test.cpp
     coordination/far_blob_test.cpp
+    coordination/footsteps_test.cpp
     navigation/arithmetic_mean_navigation_test.cpp
     navigation/local_planner_test.cpp
     navigation/mover_watch_test.cpp

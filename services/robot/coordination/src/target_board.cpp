@@ -27,7 +27,8 @@ int TargetBoard::find(const std::string& colour, const WorldPoint& at) const {
   return best;
 }
 
-std::size_t TargetBoard::absorb(double t_s, const std::string& colour, const WorldPoint& at, bool self) {
+std::size_t TargetBoard::absorb(double t_s, const std::string& colour, const WorldPoint& at, bool self,
+                                std::uint32_t seer) {
   const int found = find(colour, at);
   if (found < 0) {
     Track t;
@@ -39,6 +40,7 @@ std::size_t TargetBoard::absorb(double t_s, const std::string& colour, const Wor
     t.seen_by_self = self;
     t.self_last_seen_s = self ? t_s : -1.0;
     t.self_at = at;
+    t.seer = seer;
     tracks_.push_back(std::move(t));
     return tracks_.size() - 1;
   }
@@ -48,6 +50,7 @@ std::size_t TargetBoard::absorb(double t_s, const std::string& colour, const Wor
     if (!t.seen_by_self && t_s >= t.last_seen_s) {
       t.at = at;
       t.last_seen_s = t_s;
+      t.seer = seer;
     }
     return static_cast<std::size_t>(found);
   }
@@ -66,6 +69,7 @@ std::size_t TargetBoard::absorb(double t_s, const std::string& colour, const Wor
   t.at = at;
   t.self_at = at;
   t.last_seen_s = t_s;
+  t.seer = seer;
   t.seen_by_self = true;
   t.self_last_seen_s = t_s;
   return static_cast<std::size_t>(found);
@@ -82,14 +86,14 @@ std::vector<std::size_t> TargetBoard::update(double sim_time_s, std::span<const 
   own_tracks.reserve(own.size());
   std::vector<std::uint32_t> own_ids;
   for (const SeenIntruder& s : own) {
-    const std::size_t i = absorb(sim_time_s, s.colour, s.at, true);
+    const std::size_t i = absorb(sim_time_s, s.colour, s.at, true, s.seer);
     own_ids.push_back(tracks_[i].id);
   }
   std::vector<const SeenIntruder*> ordered;
   for (const SeenIntruder& p : peers) ordered.push_back(&p);
   std::stable_sort(ordered.begin(), ordered.end(),
                    [](const SeenIntruder* a, const SeenIntruder* b) { return a->seer < b->seer; });
-  for (const SeenIntruder* p : ordered) absorb(std::min(p->sim_time_s, sim_time_s), p->colour, p->at, false);
+  for (const SeenIntruder* p : ordered) absorb(std::min(p->sim_time_s, sim_time_s), p->colour, p->at, false, p->seer);
   // two tracks of one colour that came together are one intruder: keep the older
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     for (std::size_t j = i + 1; j < tracks_.size();) {
@@ -101,6 +105,7 @@ std::vector<std::size_t> TargetBoard::update(double sim_time_s, std::span<const 
         if (drop.last_seen_s > keep.last_seen_s) {
           keep.at = drop.at;
           keep.last_seen_s = drop.last_seen_s;
+          keep.seer = drop.seer;
         }
         keep.seen_by_self = keep.seen_by_self || drop.seen_by_self;
         keep.self_last_seen_s = std::max(keep.self_last_seen_s, drop.self_last_seen_s);

@@ -89,7 +89,9 @@ PicketPolicy::PicketPolicy(const PolicyConfig& config, PicketParams params, Avoi
       obstacles_(params.planner, params.body),
       escape_(params.escape),
       explorer_(params.explorer),
-      mover_watch_(params.movers) {}
+      mover_watch_(params.movers),
+      footsteps_(params.footsteps),
+      route_(params.footsteps) {}
 
 void PicketPolicy::observe_fleet(std::uint32_t self_id, std::span<const PeerClaim> claims) {
   self_id_ = self_id;
@@ -114,6 +116,8 @@ void PicketPolicy::start_over() {
   escape_ = WedgeEscape(params_.escape);
   explorer_ = Explorer(params_.explorer);
   mover_watch_ = MoverWatch(params_.movers);
+  footsteps_ = Footsteps(params_.footsteps);
+  route_ = FootstepRoute(params_.footsteps);
   movers_now_.clear();
   yield_side_ = 0;
   yield_at_s_ = -1e9;
@@ -166,6 +170,7 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
   for (std::size_t p = 0; p < peers.size(); ++p) {
     const PeerClaim& c = peers[p];
     if (!c.has_pose) continue;
+    footsteps_.record(c.robot_id, c.sim_time_s, {c.x_m, c.y_m});
     for (const PeerSighting& s : c.sightings) {
       if (auto at = place_sighting(c.x_m, c.y_m, c.yaw_rad, s.distance_m, s.bearing_rad, pursuit.camera_forward_m,
                                    pursuit.centre_offset_m)) {
@@ -185,6 +190,7 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
   Role role;
   std::vector<WorldPoint> targets;
   std::optional<WorldPoint> follower_of_mine;  // where the follower of a backup's target stands
+  std::uint32_t follower_id = 0;               // and who it is
   if (has_pose) {
     targets.reserve(tracks.size());
     for (const Track& t : tracks) targets.push_back(t.predicted(now, 1.0));
@@ -216,7 +222,10 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
     role = roles[0];
     if (role.backup) {
       for (std::size_t k = 1; k < roles.size(); ++k) {
-        if (roles[k].target == role.target && !roles[k].backup) follower_of_mine = agents[k].at;
+        if (roles[k].target == role.target && !roles[k].backup) {
+          follower_of_mine = agents[k].at;
+          follower_id = agents[k].id;
+        }
       }
     }
   }
@@ -286,6 +295,19 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
     }
     return blob;
   };
+  // the way to a place: straight while that gets nearer; stalled (a wall across the straight way,
+  // the L of a bend), along the footsteps of `guide` (a teammate that saw the place from their end)
+  bool routed = false;
+  auto route_to = [&](std::uint64_t errand, const WorldPoint& place, std::uint32_t guide, double until_s) {
+    routed = true;
+    const bool has_guide = guide != 0 && guide != self_id_;
+    const std::span<const Step> trail = has_guide ? footsteps_.trail(guide) : std::span<const Step>{};
+    const std::size_t end = has_guide ? footsteps_.steps_until(guide, until_s) : 0;
+    const WorldPoint to = route_.update(now, errand, {pose.x_m, pose.y_m}, place, guide, trail, end);
+    return wrap_angle(std::atan2(to.y_m - pose.y_m, to.x_m - pose.x_m) - pose.yaw_rad);
+  };
+  constexpr std::uint64_t kSearchErrand = 1ULL << 32;
+  constexpr std::uint64_t kWatchErrand = 2ULL << 32;
   // a blob seen only from beyond depth range that no known track explains (own or teammates'
   // sightings, by bearing): a robot without a follower's role (a spare, or a backup, whose watch
   // list then cannot explain it either) drives toward it until depth places it and the rule
@@ -371,7 +393,8 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
       goal = {wrap_angle(std::atan2(watch.look_at.y_m - pose.y_m, watch.look_at.x_m - pose.x_m) - pose.yaw_rad), 0.0};
       mode = Mode::kStop;
     } else {
-      goal = {wrap_angle(std::atan2(dy, dx) - pose.yaw_rad), std::min(params_.watch.speed_m_s, 0.6 * away)};
+      // its follower's footsteps lead near the target when the straight way is walled off
+      goal = {route_to(kWatchErrand | t.id, watch.stand, follower_id, now), std::min(params_.watch.speed_m_s, 0.6 * away)};
       mode = Mode::kNavigate;
     }
   } else if (mine && !role.backup) {
@@ -396,7 +419,9 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
         out.target_distance_m = face;
         out.target_bearing_rad = heading;
         if (centre > pursuit.arrive_radius_m) {
-          goal = {heading, pursuit.search_speed_m_s};
+          // straight to where it was; stalled, along the footsteps of the teammate that saw it last,
+          // up to where that teammate stood when it saw it
+          goal = {route_to(kSearchErrand | t.id, p, t.seer, t.last_seen_s), pursuit.search_speed_m_s};
         } else {
           goal = {lost_side_ * 0.5 * kPi, 0.0};  // where it was: turn toward the side it left
         }
@@ -438,6 +463,8 @@ Decision PicketPolicy::decide(const SonarScan& sonar, const ImageView& image) {
       if (std::abs(goal.heading_rad) > 0.5 * kPi && teammate_ahead(peers, has_pose, pose)) goal = {0.0, 0.0};
     }
   }
+
+  if (!routed) route_.reset();
 
   // 6. the wheels
   const double max_wheel = config_.drive.max_wheel_speed_rad_s;

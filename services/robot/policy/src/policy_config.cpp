@@ -205,6 +205,17 @@ constexpr std::array<Key<FarBlobConfig>, 8> kFarBlobKeys{{
     {"tie_m", &FarBlobConfig::tie_m, at_least(0.0), "nearer a far blob by less than this: the lower id keeps it, m"},
 }};
 
+constexpr std::array<Key<FootstepsConfig>, 7> kFootstepsKeys{{
+    {"spacing_m", &FootstepsConfig::spacing_m, above(0.0), "a teammate's new footstep once it is this far from its last, m"},
+    {"max_steps", &FootstepsConfig::max_steps, within(1.0, 100000.0), "footsteps kept per teammate"},
+    {"look_ahead_m", &FootstepsConfig::look_ahead_m, above(0.0), "the goal on a trail this far beyond the robot's place, m"},
+    {"window_m", &FootstepsConfig::window_m, above(0.0), "progress along a trail is looked for this far ahead, m"},
+    {"arrive_m", &FootstepsConfig::arrive_m, above(0.0), "this near a trail's end: arrived, m"},
+    {"stall_s", &FootstepsConfig::stall_s, above(0.0),
+     "a straight search that got no nearer its goal for this long takes the seer's footsteps, s"},
+    {"stall_progress_m", &FootstepsConfig::stall_progress_m, above(0.0), "\"nearer\": by at least this, m"},
+}};
+
 constexpr std::array<Key<MoverConfig>, 16> kMoverKeys{{
     {"window_s", &MoverConfig::window_s, above(0.0), "a beam's range rate is judged over this much sim time, s"},
     {"min_span_s", &MoverConfig::min_span_s, above(0.0), "with at least this much history of one surface, s"},
@@ -227,9 +238,9 @@ constexpr std::array<Key<MoverConfig>, 16> kMoverKeys{{
      "a mover this near a teammate or an intruder track is that body (other rules keep clear of it), m"},
 }};
 
-constexpr std::array<std::string_view, 11> kPicketSections{"pursuit", "blobs",  "depth",      "planner", "escape",
+constexpr std::array<std::string_view, 12> kPicketSections{"pursuit", "blobs",  "depth",      "planner", "escape",
                                                            "explorer", "board", "assignment", "watch",   "far_blob",
-                                                           "movers"};
+                                                           "movers",   "footsteps"};
 
 
 std::string text(double value) { return config::format_number(value); }
@@ -408,6 +419,7 @@ void validate_picket(const PicketParams& p) {
   check_section<WatchConfig>(kWatchKeys, p.watch, "picket.watch");
   check_section<FarBlobConfig>(kFarBlobKeys, p.far_blob, "picket.far_blob");
   check_section<MoverConfig>(kMoverKeys, p.movers, "picket.movers");
+  check_section<FootstepsConfig>(kFootstepsKeys, p.footsteps, "picket.footsteps");
   // rules between keys, reported at the key a user would change
   if (p.pursuit.hold_band_m >= p.pursuit.standoff_m) {
     throw PolicyConfigError("picket.pursuit.hold_band_m", "= " + text(p.pursuit.hold_band_m) +
@@ -483,6 +495,7 @@ void apply_policy_document(const config::Value& root, PolicyConfig& config) {
     read_section<WatchConfig>(section, "watch", kWatchKeys, p.watch, lines);
     read_section<FarBlobConfig>(section, "far_blob", kFarBlobKeys, p.far_blob, lines);
     read_section<MoverConfig>(section, "movers", kMoverKeys, p.movers, lines);
+    read_section<FootstepsConfig>(section, "footsteps", kFootstepsKeys, p.footsteps, lines);
   }
   try {
     validate(out);

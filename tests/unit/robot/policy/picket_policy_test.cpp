@@ -120,6 +120,58 @@ TEST_CASE("picket: search turns toward the side the target left, then goes where
   }
 }
 
+TEST_CASE("picket: a search that gets no nearer takes the footsteps of the teammate that saw the target", "[policy]") {
+  // robot 2 drove east along y = -1 to x = 4, then north to (4, 3), where it saw blue at (2, 5);
+  // then it went failsafe (no follower). Robot 1 at the origin, facing +x, must find blue: straight
+  // at it (up and left) it gets no nearer (here it never moves: a wall in the way); after stall_s it
+  // heads along robot 2's footsteps instead (right, toward (0.x, -1)).
+  PicketPolicy r1(PolicyConfig{}, still_params());
+  const TestFrame empty(160, 120, test::kFloorGrey, 0);
+  std::vector<WorldPoint> way;
+  for (int i = 0; i <= 16; ++i) way.push_back({0.25 * i, -1.0});
+  for (int i = 1; i <= 16; ++i) way.push_back({4.0, -1.0 + 0.25 * i});
+  std::uint64_t f = 1;
+  for (const WorldPoint& at : way) {
+    PeerClaim c = peer(2, kPeriod * static_cast<double>(f), at.x_m, at.y_m, 0.5 * M_PI);
+    if (&at == &way.back()) {
+      c.yaw_rad = std::atan2(5.0 - at.y_m, 2.0 - at.x_m);  // facing blue, 2.83 m off
+      c.sightings.push_back({"blue", std::hypot(2.0 - at.x_m, 5.0 - at.y_m) - 0.25, 0.0});
+    }
+    r1.observe_fleet(1, std::vector<PeerClaim>{c});
+    r1.decide(scan_at(f, 0, 0, 0), view_of(empty));
+    ++f;
+  }
+  REQUIRE(r1.tracks().size() == 1);
+  CHECK(r1.tracks()[0].seer == 2);
+  // robot 2 now failsafe at the end of its way: robot 1 is blue's follower, and searches
+  auto failsafe = [&](std::uint64_t frame) {
+    PeerClaim c = peer(2, kPeriod * static_cast<double>(frame), 4.0, 3.0, 0.0);
+    c.active = false;
+    return std::vector<PeerClaim>{c};
+  };
+  Decision d;
+  for (int k = 0; k < 10; ++k, ++f) {
+    r1.observe_fleet(1, failsafe(f));
+    d = r1.decide(scan_at(f, 0, 0, 0), view_of(empty));
+  }
+  CHECK(d.mode == Mode::kSearch);
+  CHECK(d.target == std::optional<std::string>("blue"));
+  CHECK_FALSE(r1.on_footsteps());
+  CHECK(turn_of(d) > 0.5);  // straight at blue: up and left
+  // 3 s without getting nearer: along the footsteps, which start to the right
+  const std::uint64_t stalled = f + static_cast<std::uint64_t>(std::ceil(3.0 / kPeriod));
+  for (; f <= stalled; ++f) {
+    r1.observe_fleet(1, failsafe(f));
+    d = r1.decide(scan_at(f, 0, 0, 0), view_of(empty));
+  }
+  CHECK(d.mode == Mode::kSearch);
+  CHECK(r1.on_footsteps());
+  CHECK(turn_of(d) < -0.5);
+  // the claim still names blue where it is (so teammates and the monitor know what it searches)
+  REQUIRE(d.target_bearing_rad);
+  CHECK(*d.target_bearing_rad == Approx(std::atan2(5.0, 2.0)).margin(0.1));
+}
+
 TEST_CASE("picket: two robots with the same claims split two intruders of one colour", "[policy]") {
   // robots 1 and 2 side by side, facing +x; blue intruders at (6, 1.5) and (6, -1.5)
   const double yaw = 0.0;

@@ -31,6 +31,7 @@ struct Track {
   bool seen_by_self{false};       // this robot saw it in the current frame
   double self_last_seen_s{-1.0};  // sim time this robot last saw it (-1: never)
   WorldPoint self_at;             // where this robot last saw it
+  std::uint32_t seer{0};          // who saw it at last_seen_s (its footsteps lead to a view of it)
 
   // position predicted at `t_s` (at most `horizon_s` ahead of the last sighting)
   WorldPoint predicted(double t_s, double horizon_s) const;
@@ -54,7 +55,7 @@ class TargetBoard {
   const BoardConfig& config() const { return config_; }
 
  private:
-  std::size_t absorb(double t_s, const std::string& colour, const WorldPoint& at, bool self);
+  std::size_t absorb(double t_s, const std::string& colour, const WorldPoint& at, bool self, std::uint32_t seer);
   BoardConfig config_;
   std::vector<Track> tracks_;
   std::uint32_t next_id_{1};

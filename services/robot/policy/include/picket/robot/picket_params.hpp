@@ -8,6 +8,7 @@
 #include "picket/robot/depth_obstacles.hpp"
 #include "picket/robot/explorer.hpp"
 #include "picket/robot/far_blob.hpp"
+#include "picket/robot/footsteps.hpp"
 #include "picket/robot/local_planner.hpp"
 #include "picket/robot/mover_watch.hpp"
 #include "picket/robot/target_board.hpp"
@@ -47,6 +48,7 @@ struct PicketParams {
   AssignmentConfig assignment;      // the shared assignment rule
   WatchConfig watch;                // where a backup stands
   FarBlobConfig far_blob;           // when a blob beyond depth range is an intruder already known
+  FootstepsConfig footsteps;        // a stalled search follows the footsteps of the teammate that saw it
   MoverConfig movers;               // bodies moving toward the robot (sonar range rates) and yielding to them
 };
 

@@ -11,6 +11,7 @@
 #include "picket/robot/blob_detector.hpp"
 #include "picket/robot/depth_obstacles.hpp"
 #include "picket/robot/explorer.hpp"
+#include "picket/robot/footsteps.hpp"
 #include "picket/robot/local_planner.hpp"
 #include "picket/robot/mover_watch.hpp"
 #include "picket/robot/picket_params.hpp"
@@ -54,6 +55,8 @@ class PicketPolicy : public Policy {
   unsigned escapes() const { return escape_.escapes(); }
   // frames in which the speed was changed to let a moving body pass (MoverWatch, yield_speed)
   unsigned yields() const { return yields_; }
+  // true when the last decide headed along a teammate's footsteps (a stalled search or drive)
+  bool on_footsteps() const { return route_.on_footsteps(); }
   // moving bodies it knows of now (robot frame of the last decide)
   const std::vector<LocalMover>& movers() const { return movers_now_; }
   const PicketParams& params() const { return params_; }
@@ -77,6 +80,8 @@ class PicketPolicy : public Policy {
   WedgeEscape escape_;
   Explorer explorer_;
   MoverWatch mover_watch_;
+  Footsteps footsteps_;    // where each teammate has driven (from its claims)
+  FootstepRoute route_;    // a search or a backup's drive to its stand: straight, or along footsteps
   std::vector<LocalMover> movers_now_;
   unsigned yields_{0};
   int yield_side_{0};          // +1: the last yield passed ahead of a body (faster), -1: let it pass
