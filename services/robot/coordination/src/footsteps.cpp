@@ -84,7 +84,7 @@ WorldPoint FootstepRoute::update(double t_s, std::uint64_t errand, const WorldPo
     best_m_ = d;
     best_t_s_ = t_s;
   }
-  if (!on_trail_ && t_s - best_t_s_ >= config_.stall_s && guide_end > 0) {
+  if (!on_trail_ && t_s - best_t_s_ >= config_.stall_s && guide_end > 0 && d > config_.min_distance_m) {
     on_trail_ = true;
     guide_id_ = guide_id;
     index_.reset();

@@ -205,7 +205,7 @@ constexpr std::array<Key<FarBlobConfig>, 8> kFarBlobKeys{{
     {"tie_m", &FarBlobConfig::tie_m, at_least(0.0), "nearer a far blob by less than this: the lower id keeps it, m"},
 }};
 
-constexpr std::array<Key<FootstepsConfig>, 7> kFootstepsKeys{{
+constexpr std::array<Key<FootstepsConfig>, 8> kFootstepsKeys{{
     {"spacing_m", &FootstepsConfig::spacing_m, above(0.0), "a teammate's new footstep once it is this far from its last, m"},
     {"max_steps", &FootstepsConfig::max_steps, within(1.0, 100000.0), "footsteps kept per teammate"},
     {"look_ahead_m", &FootstepsConfig::look_ahead_m, above(0.0), "the goal on a trail this far beyond the robot's place, m"},
@@ -214,6 +214,8 @@ constexpr std::array<Key<FootstepsConfig>, 7> kFootstepsKeys{{
     {"stall_s", &FootstepsConfig::stall_s, above(0.0),
      "a straight search that got no nearer its goal for this long takes the seer's footsteps, s"},
     {"stall_progress_m", &FootstepsConfig::stall_progress_m, above(0.0), "\"nearer\": by at least this, m"},
+    {"min_distance_m", &FootstepsConfig::min_distance_m, at_least(0.0),
+     "a stall nearer the place than this (a crowd, not a wall) takes no footsteps, m"},
 }};
 
 constexpr std::array<Key<MoverConfig>, 16> kMoverKeys{{

@@ -132,6 +132,12 @@ TEST_CASE("footsteps: the way to a place is straight while it gets nearer, the g
   // another errand starts straight
   route.update(9.1, 8, {2.0, 1.0}, place, 2, trail, trail.size());
   CHECK_FALSE(route.on_footsteps());
+  // stalled near the place (teammates or the target in the way, not a wall): straight on
+  FootstepRoute near(config);
+  const WorldPoint close{2.0, 4.0};  // 3 m from (2, 1), within min_distance_m
+  for (t = 0.0; t < 10.0; t += 0.1) to = near.update(t, 7, {2.0, 1.0}, close, 2, trail, trail.size());
+  CHECK_FALSE(near.on_footsteps());
+  CHECK(dist(to, close) == Approx(0.0));
   // without a guide's footsteps a stall changes nothing
   FootstepRoute alone(config);
   for (t = 0.0; t < 10.0; t += 0.1) to = alone.update(t, 7, {2.0, 1.0}, place, 0, {}, 0);

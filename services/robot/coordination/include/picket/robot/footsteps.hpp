@@ -23,6 +23,8 @@ struct FootstepsConfig {
   double arrive_m{1.2};          // this near a trail's end: arrived (the guide may still stand there)
   double stall_s{3.0};           // a straight search that got no nearer its goal for this long is stalled
   double stall_progress_m{0.3};  // "nearer": by at least this
+  double min_distance_m{4.0};    // a stall this near the place is a crowd (teammates, the target), not a
+                                 // wall across the way: no footsteps
 };
 
 // one footstep: where a robot was, and when (sim time)
@@ -66,8 +68,8 @@ std::optional<TrailGoal> trail_goal(std::span<const Step> trail, std::size_t end
                                     std::optional<std::size_t> from_index, const FootstepsConfig& config);
 
 // The way to a place for one robot: straight at it while that gets it nearer; once it got no nearer
-// for stall_s (a wall across the straight way), along a guide's footsteps to their end, then
-// straight again. One errand at a time: a new `errand` (another place to go to) starts over.
+// for stall_s while still farther than min_distance_m (a wall across the straight way), along a
+// guide's footsteps to their end, then straight again. One errand at a time: a new `errand` (another place to go to) starts over.
 class FootstepRoute {
  public:
   explicit FootstepRoute(FootstepsConfig config = {}) : config_(config) {}
