@@ -18,7 +18,7 @@ struct AssignmentConfig {
   double hysteresis_m{1.2};      // a robot already following a target costs this much less for it
   double same_target_m{1.2};     // a claimed target this near a track's position is that track
   double unseen_penalty_m{1.0};  // a robot that does not see a target costs this much more for it
-  double backup_max_m{15.0};     // a spare robot backs up a target only this near it (farther: explores)
+  double backup_max_m{30.0};     // a spare robot backs up a target only this near it (farther: explores)
   int max_followers{2};          // at most this many robots per target (its follower and backups)
   double watch_span_m{5.5};      // a backup also watches unbacked targets within this of every target it watches
 };
