@@ -23,16 +23,6 @@ picket::scenario::Scenario two_blue_scenario() {
   return s;
 }
 
-SightingSample sighting(const std::string& cls, double distance, double bearing) {
-  SightingSample s;
-  s.intruder = cls;
-  s.pixels_left = 20;
-  s.pixels_right = 20;
-  s.distance_m = distance;
-  s.bearing_rad = bearing;
-  return s;
-}
-
 }  // namespace
 
 TEST_CASE("claims published are counted from sequence numbers, per session", "[monitor][claims]") {

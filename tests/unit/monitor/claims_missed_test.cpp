@@ -105,6 +105,9 @@ TEST_CASE("a claim handed over again (a rediscovered participant's history) is c
   auto add = [&m](std::uint64_t seq) {
     ClaimSample c = claim(1, seq, "blue");
     c.seq = seq;
+    c.target_bearing_rad = 0.0;
+    c.target_distance_m = 5.75;
+    c.sightings = {sighting("blue", 5.75, 0.0)};
     m.add_claim(c);
   };
   for (std::uint64_t k = 0; k < 50; ++k) {
@@ -128,6 +131,18 @@ TEST_CASE("a claim handed over again (a rediscovered participant's history) is c
   m.claim_counts().to_json(j);
   CHECK(j["claims"]["duplicates"] == 7);
   CHECK(j["claims"]["missed"] == 2);
+  // and nowhere else twice: the claims per robot and per mode, the choices judged, the follow samples
+  const RunSummary s = m.summary();
+  CHECK(s.robots.at(1).claims == 11);
+  CHECK(s.robots.at(1).modes.at("pursue") == 11);
+  CHECK(s.robots.at(1).selection.compared == 11);
+  CHECK(s.robots.at(1).selection.unmatched == 0);
+  CHECK(s.robots.at(1).follow.samples == 11);
+  CHECK(m.claims_attributed() == 11);
+  const nlohmann::json all = metrics_json(s, m);
+  CHECK(all["robots"]["1"]["claims"] == 11);
+  CHECK(all["selection_agreement"]["compared"] == 11);
+  CHECK(all["follow"]["1"]["samples"] == 11);
 }
 
 TEST_CASE("truth frames missed put a bold line in the report's first table", "[monitor][report]") {

@@ -17,16 +17,6 @@ using namespace picket::monitor::test;
 
 namespace {
 
-SightingSample seen(const std::string& cls, double distance, double bearing) {
-  SightingSample s;
-  s.intruder = cls;
-  s.pixels_left = 20;
-  s.pixels_right = 20;
-  s.distance_m = distance;
-  s.bearing_rad = bearing;
-  return s;
-}
-
 double bearing_to(const BodySample& r, const BodySample& b) {
   const double cx = r.x_m + 0.05 * std::cos(r.yaw_rad);
   const double cy = r.y_m + 0.05 * std::sin(r.yaw_rad);
@@ -96,8 +86,8 @@ RunMetrics fixture_run() {
         c.target = "blue";
         c.target_bearing_rad = bearing_to(r1, b2);
         c.target_distance_m = depth_to(r1, b2);
-        c.sightings = {seen("blue", depth_to(r1, b2), bearing_to(r1, b2))};
-        if (f < 250) c.sightings.push_back(seen("blue", depth_to(r1, b1), bearing_to(r1, b1)));
+        c.sightings = {sighting("blue", depth_to(r1, b2), bearing_to(r1, b2))};
+        if (f < 250) c.sightings.push_back(sighting("blue", depth_to(r1, b1), bearing_to(r1, b1)));
       } else {
         c.mode = "navigate";
       }
@@ -115,7 +105,7 @@ RunMetrics fixture_run() {
         c.target = "green";
         c.target_bearing_rad = bearing_to(r3, g);
         c.target_distance_m = depth_to(r3, g);
-        c.sightings = {seen("green", depth_to(r3, g), bearing_to(r3, g))};
+        c.sightings = {sighting("green", depth_to(r3, g), bearing_to(r3, g))};
       }
       m.add_claim(c);
     }

@@ -74,16 +74,30 @@ inline TruthFrame frame(std::uint64_t k) {
   return t;
 }
 
+// robot `id`'s claim on frame `frame_number`, numbered by its frame (a robot claims once a frame; the
+// monitor counts a second claim with the same robot, session and seq as the first one again)
 inline ClaimSample claim(std::uint32_t id, std::uint64_t frame_number, const std::string& target,
                          const std::string& mode = "pursue") {
   ClaimSample c;
   c.robot_id = id;
   c.session = 100 + id;
+  c.seq = frame_number;
   c.frame = frame_number;
   c.t_s = 0.064 * static_cast<double>(frame_number);
   c.mode = mode;
   c.target = target;
   return c;
+}
+
+// a sighting of colour class `cls` at `distance` (depth, m) and `bearing` (rad, in the robot's frame)
+inline SightingSample sighting(const std::string& cls, double distance, double bearing) {
+  SightingSample s;
+  s.intruder = cls;
+  s.pixels_left = 20;
+  s.pixels_right = 20;
+  s.distance_m = distance;
+  s.bearing_rad = bearing;
+  return s;
 }
 
 }  // namespace picket::monitor::test

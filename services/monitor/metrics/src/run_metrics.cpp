@@ -206,6 +206,12 @@ const TruthFrame* RunMetrics::window_frame(std::uint64_t frame) const {
 }
 
 void RunMetrics::add_claim(const ClaimSample& c) {
+  if (claim_count_->seen(c)) {
+    // the same claim again (robot, session and seq: DDS hands a transient-local claim over again when a
+    // participant is rediscovered): the claim counts note a duplicate, no other metric sees it twice
+    claim_count_->add_claim(c);
+    return;
+  }
   auto& latest = latest_claims_[c.robot_id];
   if (latest.session != c.session || c.frame >= latest.frame || latest.mode.empty()) latest = c;
   for (const auto& m : metrics_) m->add_claim(c);

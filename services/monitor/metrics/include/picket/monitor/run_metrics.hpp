@@ -41,7 +41,7 @@ class RunMetrics {
 
   // Adds one truth frame (in frame order).
   void add_truth(const TruthFrame& frame);
-  // Adds one robot claim.
+  // Adds one robot claim; one received before (same robot, session and seq) counts only as a duplicate.
   void add_claim(const ClaimSample& claim);
   // Adds one simulator event.
   void add_event(const EventSample& event);
