@@ -15,6 +15,7 @@
 
 #include "picket/recorder/mcap_reader.hpp"
 #include "picket/wire/sample.hpp"
+#include "json_file.hpp"
 #include "sim_harness.hpp"
 
 using namespace picket::testing;
@@ -29,16 +30,6 @@ std::string two_robots() {
          "  - {id: 1, start: {x: 3.0, y: 6.0, yaw_deg: 0}}\n  - {id: 2, start: {x: 3.0, y: 3.0, yaw_deg: 20}}\n"
          "intruders:\n  - name: blue\n    color: [20, 40, 230]\n    start: {x: 9.0, y: 6.0, yaw_deg: 180}\n"
          "    motion: {kind: waypoints, speed_m_s: 0.3, loop: true, waypoints: [[9, 6], [12, 9], [9, 9]]}\n";
-}
-
-json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return json();
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return json();
-  }
 }
 
 // Runs `cmd` through /bin/sh with its output in `log`; the exit status.
@@ -77,7 +68,7 @@ json upstream_check(const std::string& dir, const std::string& file, bool ros2 =
   INFO("node: " << read_file(dir + "/upstream.log") << read_file(out));
   CHECK(st == 0);
   const json j = read_json(out);
-  REQUIRE(j.is_object());
+  REQUIRE_FALSE(j.empty());
   return j;
 }
 
@@ -182,8 +173,8 @@ TEST_CASE("a recorded lockstep run replays to the same metrics and an upstream M
   CHECK(*pst == 0);
   const json live = read_json(dir + "/live/metrics.json");
   const json again = read_json(dir + "/replay/metrics.json");
-  REQUIRE(live.is_object());
-  REQUIRE(again.is_object());
+  REQUIRE_FALSE(live.empty());
+  REQUIRE_FALSE(again.empty());
   CHECK(live["frames"].get<int>() > 150);
   CHECK(again["frames"] == live["frames"]);
   CHECK(again["collisions"] == live["collisions"]);
@@ -403,7 +394,7 @@ TEST_CASE("a replay believes whom the live monitor believed: a stranger's truth 
                     << "\nsim 1:\n" << sim1->log());
   auto frames_so_far = [&] {
     const json st = read_json(dir + "/live/status.json");
-    return st.is_object() ? st.value("frames", 0) : 0;
+    return st.value("frames", 0);
   };
   auto deadline = std::chrono::steady_clock::now() + 60s;
   while (std::chrono::steady_clock::now() < deadline && frames_so_far() < 20) std::this_thread::sleep_for(100ms);
@@ -442,8 +433,8 @@ TEST_CASE("a replay believes whom the live monitor believed: a stranger's truth 
   REQUIRE(replay.wait(120s).has_value());
   const json live = read_json(dir + "/live/metrics.json");
   const json again = read_json(dir + "/replay/metrics.json");
-  REQUIRE(live.is_object());
-  REQUIRE(again.is_object());
+  REQUIRE_FALSE(live.empty());
+  REQUIRE_FALSE(again.empty());
   REQUIRE(live["segments"].size() == 2);
   CHECK(again["segments"].size() == 2);
   CHECK(live["truth_refused"].get<int>() > 0);

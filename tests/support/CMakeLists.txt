@@ -1,6 +1,7 @@
-# test support shared by unit and integration tests: child processes, DDS isolation, temp dirs
-add_library(picket_test_support STATIC process.cpp)
+# test support shared by unit and integration tests: child processes, DDS isolation, temp dirs, JSON files
+add_library(picket_test_support STATIC process.cpp json_file.cpp)
 target_include_directories(picket_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(picket_test_support PUBLIC nlohmann_json::nlohmann_json)
 picket_add_flags(picket_test_support)
 target_compile_definitions(picket_test_support PRIVATE PICKET_DEFAULT_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
 

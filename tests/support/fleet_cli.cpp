@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
-#include <fstream>
 
 namespace picket::testing {
 
@@ -24,16 +23,6 @@ FleetGuard::~FleetGuard() {
   try {
     run_picket(runs_dir, {"down", "--force"});
   } catch (...) {
-  }
-}
-
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return nlohmann::json::object();
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return nlohmann::json::object();  // being rewritten: try again
   }
 }
 

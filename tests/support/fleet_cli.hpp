@@ -1,14 +1,13 @@
 // test support: scripts/picket as the end-to-end tests drive it (the fleet CLI and secure CLI tests), and
-// what they read back (status files, the current run, whether a process lives)
+// what they read back (status files with json_file.hpp, the current run, whether a process lives)
 #pragma once
-
-#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "json_file.hpp"
 #include "process.hpp"
 
 namespace picket::testing {
@@ -24,8 +23,6 @@ struct FleetGuard {
   std::string runs_dir;
   ~FleetGuard();
 };
-// A JSON file's value; an empty object when the file is missing or half written (read it again).
-nlohmann::json read_json(const std::string& path);
 // The run directory `runs_dir/current` points at; fails the test when there is none.
 std::string current_run(const std::string& runs_dir);
 // True while process `pid` exists and is not a zombie.

@@ -14,6 +14,6 @@ add_dependencies(test_monitor_fleet picket-sim picket-monitor)
 # picket down on a loaded machine: the monitor finishes its report (plots, video) before down returns
 if(TARGET picket-probe)
   picket_add_test(NAME test_down_under_load SOURCES test_down_under_load.cpp
-    LIBS picket_test_support nlohmann_json::nlohmann_json LABELS integration SERIAL)
+    LIBS picket_test_cli nlohmann_json::nlohmann_json LABELS integration SERIAL)
   add_dependencies(test_down_under_load picket-sim picket-robot picket-monitor picket-probe)
 endif()

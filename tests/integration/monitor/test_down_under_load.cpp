@@ -8,62 +8,18 @@
 
 #include <catch2/catch.hpp>
 #include <chrono>
-#include <fstream>
 #include <thread>
 
-#include "process.hpp"
+#include "fleet_cli.hpp"
 
 using namespace picket::testing;
 using namespace std::chrono_literals;
 using nlohmann::json;
 
-namespace {
-
-std::pair<int, std::string> run_cli(const std::string& runs_dir, std::vector<std::string> args,
-                                    std::chrono::seconds timeout = 120s) {
-  const std::string out = runs_dir + "/cli.out";
-  std::vector<std::string> argv{"/usr/bin/env", "PICKET_RUNS_DIR=" + runs_dir,
-                                "PICKET_BUILD_DIR=" + std::string(PICKET_BINARY_DIR), "bash",
-                                std::string(PICKET_SOURCE_DIR) + "/scripts/picket"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  ChildProcess p(argv, out);
-  const auto st = p.wait(timeout);
-  return {st.value_or(-1), read_file(out)};
-}
-
-json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return json::object();
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return json::object();  // being rewritten: try again
-  }
-}
-
-std::string current_run(const std::string& runs_dir) {
-  char buf[4096];
-  const ssize_t n = ::readlink((runs_dir + "/current").c_str(), buf, sizeof buf - 1);
-  REQUIRE(n > 0);
-  return std::string(buf, static_cast<std::size_t>(n));
-}
-
-struct FleetGuard {
-  std::string runs_dir;
-  ~FleetGuard() {
-    try {
-      run_cli(runs_dir, {"down", "--force"});
-    } catch (...) {
-    }
-  }
-};
-
-}  // namespace
-
 TEST_CASE("picket down under load waits for the monitor and leaves a complete report", "[monitor][integration]") {
   const std::string runs = make_temp_dir("picket-down-load");
   FleetGuard guard{runs};
-  auto [rc, out] = run_cli(runs, {"up", "--scenario", "thesis", "--robots", "4", "--duration", "0"});
+  auto [rc, out] = run_picket(runs, {"up", "--scenario", "thesis", "--robots", "4", "--duration", "0"});
   INFO(out);
   REQUIRE(rc == 0);
   const std::string run = current_run(runs);
@@ -85,7 +41,7 @@ TEST_CASE("picket down under load waits for the monitor and leaves a complete re
 
   // down while the machine is still loaded: it must wait, with a progress line, and exit 0
   const auto t0 = std::chrono::steady_clock::now();
-  auto [rc_down, out_down] = run_cli(runs, {"down"}, 240s);
+  auto [rc_down, out_down] = run_picket(runs, {"down"}, 240s);
   const double down_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   load.clear();  // the busy children are killed and reaped
   INFO(out_down);

@@ -8,12 +8,12 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <thread>
 
 #include "picket/wire/sample.hpp"
+#include "json_file.hpp"
 #include "sim_harness.hpp"
 
 using namespace picket::testing;
@@ -40,16 +40,6 @@ std::string fleet_world() {
        "  - {name: blue, color: [20, 40, 230], start: {x: 22.5, y: 12.0, yaw_deg: 0}, motion: {kind: still}}\n"
        "  - {name: green, color: [20, 210, 40], start: {x: 12.0, y: 22.5, yaw_deg: 90}, motion: {kind: still}}\n";
   return o.str();
-}
-
-json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return json();
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return json();
-  }
 }
 
 // one robot played by the test: answers every sonar frame and publishes a claim for it
@@ -118,7 +108,7 @@ TEST_CASE("at 64 robots in lockstep with video the monitor counts every claim an
   REQUIRE(st.has_value());
   CHECK(*st == 0);
   const json m = read_json(out + "/metrics.json");
-  REQUIRE(m.is_object());
+  REQUIRE_FALSE(m.empty());
   CHECK(m["partial"] == false);
   // every truth frame of the run reached the monitor
   CHECK(m["frames"].get<int>() >= static_cast<int>(kDuration_s / 0.064) - 2);

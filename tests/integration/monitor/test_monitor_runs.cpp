@@ -8,10 +8,10 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
 #include <thread>
 
 #include "picket/wire/sample.hpp"
+#include "json_file.hpp"
 #include "sim_harness.hpp"
 
 using namespace picket::testing;
@@ -27,16 +27,6 @@ std::string open_field(const std::string& extra = "", const std::string& robots 
          "intruders:\n  - name: blue\n    color: [20, 40, 230]\n    start: {x: 9.0, y: 6.0, yaw_deg: 180}\n"
          "    motion: {kind: still}\n" +
          extra;
-}
-
-json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return json();
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return json();
-  }
 }
 
 // a run: the sim in lockstep, the monitor, and robots (real ones, or the responder's)
@@ -91,7 +81,7 @@ TEST_CASE("a lockstep run with video receives every claim its robots publish", "
   run.add_robot(2);
   const json m = run.finish();
   INFO(run.logs());
-  REQUIRE(m.is_object());
+  REQUIRE_FALSE(m.empty());
   CHECK(m["partial"] == false);
   const json& c = m["claims"];
   // 20 s at 64 ms is 312 frames per robot: most of them answered with a claim
@@ -115,15 +105,15 @@ TEST_CASE("a monitor killed mid-run leaves a partial report and a playable video
   json partial;
   while (std::chrono::steady_clock::now() < deadline) {
     partial = read_json(run.out + "/metrics.json");
-    if (partial.is_object() && partial["sim_time_s"].value("last_s", 0.0) >= 10.0) break;
+    if (partial.contains("sim_time_s") && partial["sim_time_s"].value("last_s", 0.0) >= 10.0) break;
     std::this_thread::sleep_for(200ms);
   }
   INFO(run.logs());
-  REQUIRE(partial.is_object());
+  REQUIRE_FALSE(partial.empty());
   run.monitor->signal(SIGKILL);
   REQUIRE(run.monitor->wait(10s).has_value());
   const json m = read_json(run.out + "/metrics.json");
-  REQUIRE(m.is_object());
+  REQUIRE_FALSE(m.empty());
   CHECK(m["partial"] == true);
   CHECK(m["frames"].get<int>() > 100);
   CHECK(m["claims"]["published"].get<int>() > 0);
@@ -150,7 +140,7 @@ TEST_CASE("in the dark no robot detects the intruder the renderer draws", "[moni
   dark.add_robot(1);
   const json m = dark.finish();
   INFO(dark.logs());
-  REQUIRE(m.is_object());
+  REQUIRE_FALSE(m.empty());
   const json& blue = m["coverage"]["per_intruder"]["blue"];
   // the robot searches (turns) in the dark: blue is in view for a part of the run only
   CHECK(blue["in_view"].get<double>() > 0.05);
@@ -180,7 +170,7 @@ TEST_CASE("two intruders of one colour are credited to the right bodies", "[moni
   run.add_robot(1);
   const json m = run.finish();
   INFO(run.logs());
-  REQUIRE(m.is_object());
+  REQUIRE_FALSE(m.empty());
   const json& per = m["coverage"]["per_intruder"];
   INFO(per.dump(2));
   CHECK(per["blue_2"]["followed"].get<double>() > 0.5);
@@ -197,7 +187,7 @@ TEST_CASE("a robot driven into a wall for 20 s shows in stuck", "[monitor][integ
   run.add_responder(4.0, 4.0);
   const json m = run.finish();
   INFO(run.logs());
-  REQUIRE(m.is_object());
+  REQUIRE_FALSE(m.empty());
   CHECK(m["stuck"]["wedged_robots"] == 1);
   CHECK(m["stuck"]["robots"]["1"]["wedged_s"].get<double>() >= 15.0);
   CHECK(m["collisions"]["contact_s"]["robot_wall"].get<double>() >= 15.0);
@@ -216,7 +206,7 @@ TEST_CASE("a restarted sim is a new segment of the same run, nothing dropped or 
                        sim1->dir() + "/monitor.log");
   auto frames_so_far = [&out] {
     const json st = read_json(out + "/status.json");
-    return st.is_object() ? st.value("frames", 0) : 0;
+    return st.value("frames", 0);
   };
   const auto deadline = std::chrono::steady_clock::now() + 60s;
   while (std::chrono::steady_clock::now() < deadline && frames_so_far() < 40) std::this_thread::sleep_for(100ms);
@@ -232,7 +222,7 @@ TEST_CASE("a restarted sim is a new segment of the same run, nothing dropped or 
   REQUIRE(st.has_value());
   CHECK(*st == 0);
   const json m = read_json(out + "/metrics.json");
-  REQUIRE(m.is_object());
+  REQUIRE_FALSE(m.empty());
   REQUIRE(m["segments"].size() == 2);
   const double second_start = m["segments"][1]["start_s"].get<double>();
   CHECK(second_start >= 40 * 0.064 - 1e-6);  // after everything of the first sim
@@ -261,7 +251,7 @@ TEST_CASE("truth from a stranger on the sim's topic is refused and counted, the 
   const auto deadline = std::chrono::steady_clock::now() + 120s;
   while (std::chrono::steady_clock::now() < deadline) {
     const json st = read_json(run.out + "/status.json");
-    if (st.is_object() && st.value("frames", 0) > 20) break;
+    if (st.value("frames", 0) > 20) break;
     std::this_thread::sleep_for(100ms);
   }
   // the monitor's truth reader (discovery under a loaded CI machine has taken longer than 10 s)
@@ -278,7 +268,7 @@ TEST_CASE("truth from a stranger on the sim's topic is refused and counted, the 
   }
   const json m = run.finish();
   INFO(run.logs());
-  REQUIRE(m.is_object());
+  REQUIRE_FALSE(m.empty());
   CHECK(m["truth_refused"].get<int>() > 0);
   CHECK(m["truth_refused"].get<int>() <= sent);
   CHECK(m["segments"].size() == 1);
