@@ -29,6 +29,7 @@
 
 #include "picket/wire/error.hpp"
 #include "picket/wire/participant.hpp"
+#include "picket/wire/sample.hpp"
 #include "picket/wire/waitset.hpp"
 
 namespace wire = picket::wire;
@@ -262,8 +263,7 @@ int run(const wire::ShutdownSignal& stop, bool watching, bool attacking, std::ui
     if (truth.entity) {
       truth.entity->wait(DDS_MSECS(attacking ? 1 : 20));
       seen.truth += take_from_others(truth, self, [&](const picket_msg_WorldTruth& t) {
-        for (std::uint32_t k = 0; k < t.robots._length; ++k) {
-          const picket_msg_RobotTruth& r = t.robots._buffer[k];
+        for (const picket_msg_RobotTruth& r : picket::wire::view(t.robots)) {
           if (lat != nullptr && r.frames_answered > 0 && last_answered[r.robot_id] != r.last_answered_frame) {
             last_answered[r.robot_id] = r.last_answered_frame;
             std::fprintf(lat, "%.6f %u %.4f\n", wall_s(), r.robot_id, static_cast<double>(r.last_latency_ms));

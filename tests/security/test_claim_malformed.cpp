@@ -1,6 +1,7 @@
 // a robot's size check of teammates' claims (robot_wire.cpp claim_malformed): what a teammate's own
 // participant may still not make a robot believe; refused as claims_malformed
 #include <catch2/catch.hpp>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,7 @@ TEST_CASE("robot: a teammate's claim with absurd contents is malformed", "[secur
   picket::wire::assign(seen[0].intruder, "green");
   picket::wire::assign(seen[1].intruder, "blue");
   picket_msg_Claim c = sane();
-  c.sightings = {2, 2, seen, false};
+  c.sightings = picket::wire::borrow_seq(std::span<const picket_msg_Sighting>(seen));
   CHECK_FALSE(claim_malformed(c, classes));
   CHECK_FALSE(claim_malformed(sane(), {}));  // no classes given: names not checked
 
@@ -52,14 +53,14 @@ TEST_CASE("robot: a teammate's claim with absurd contents is malformed", "[secur
   CHECK(claim_malformed(c, classes).value().find("'purple'") != std::string::npos);
   c = sane();
   picket::wire::assign(seen[1].intruder, "ghost");
-  c.sightings = {2, 2, seen, false};
+  c.sightings = picket::wire::borrow_seq(std::span<const picket_msg_Sighting>(seen));
   CHECK(claim_malformed(c, classes).value().find("'ghost'") != std::string::npos);
 
   c = sane();
   std::vector<picket_msg_Sighting> many(picket_msg_MAX_SIGHTINGS + 1);
   for (auto& s : many) picket::wire::assign(s.intruder, "blue");
-  c.sightings = {static_cast<std::uint32_t>(many.size()), static_cast<std::uint32_t>(many.size()), many.data(), false};
+  c.sightings = picket::wire::borrow_seq(many);
   CHECK(claim_malformed(c, classes).value().find("sightings") != std::string::npos);
-  c.sightings._length = picket_msg_MAX_SIGHTINGS;
+  c.sightings = picket::wire::borrow_seq(std::span<const picket_msg_Sighting>(many).first(picket_msg_MAX_SIGHTINGS));
   CHECK_FALSE(claim_malformed(c, classes));
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "forger.hpp"
+#include "picket/wire/sample.hpp"
 #include "sim_harness.hpp"
 
 using namespace picket::testing;
@@ -56,9 +57,8 @@ struct ClaimWatch {
       if (!s.info(i).valid_data || s[i].robot_id != 1) continue;
       ++claims;
       if (std::string(s[i].target) == "green") ++green;
-      for (std::uint32_t k = 0; k < s[i].sightings._length; ++k) {
-        const char* who = s[i].sightings._buffer[k].intruder;
-        if (who != nullptr && std::string(who) == "green") ++green;
+      for (const auto& seen : picket::wire::view(s[i].sightings)) {
+        if (picket::wire::view(seen.intruder) == "green") ++green;
       }
       newest_frame = std::max(newest_frame, s[i].frame);
     }
@@ -101,8 +101,8 @@ TEST_CASE("robot: forged RGB-D frames from a second participant change nothing a
   f.robot_id = 1;
   f.frame = std::uint64_t{1} << 62;
   f.intrinsics = {kW, kH, 100.0F, 100.0F, 80.0F, 60.0F, 0.3F, 8.0F};
-  f.color = {static_cast<std::uint32_t>(colour.size()), static_cast<std::uint32_t>(colour.size()), colour.data(), false};
-  f.depth_mm = {static_cast<std::uint32_t>(depth.size()), static_cast<std::uint32_t>(depth.size()), depth.data(), false};
+  f.color = picket::wire::borrow_seq(colour);
+  f.depth_mm = picket::wire::borrow_seq(depth);
   // and its sonar: every echo at 5 cm (a robot that believed it would back away), the same frame number
   picket::wire::Writer<picket_msg_SonarScan> forged_sonar(forger_participant, picket::wire::sonar_topic(1),
                                                           picket::wire::Profile::kSensor);

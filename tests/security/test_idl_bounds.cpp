@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <span>
 #include <string>
 #include <thread>
 #include <vector>
@@ -107,14 +108,13 @@ int forge() {
   ok &= claim_writer.write(twin_claim(2, seq++, over_bound.data()));  // one character over
   ok &= claim_writer.write(twin_claim(2, seq++, huge.data()));        // 100 kB target
   auto many = twin_claim(2, seq++, blue.data());
-  many.sightings = {static_cast<std::uint32_t>(sightings.size()), static_cast<std::uint32_t>(sightings.size()),
-                    sightings.data(), false};
+  many.sightings = wire::borrow_seq(sightings);
   ok &= claim_writer.write(many);  // 65 sightings
   auto at_max = twin_claim(3, seq++, blue.data());
-  at_max.sightings = {picket_msg_MAX_SIGHTINGS, picket_msg_MAX_SIGHTINGS, sightings.data(), false};
+  at_max.sightings = wire::borrow_seq(std::span<const twin_msg_Sighting>(sightings).first(picket_msg_MAX_SIGHTINGS));
   ok &= claim_writer.write(at_max);  // 64 sightings: fine
   auto bad_name = twin_claim(2, seq++, blue.data());
-  bad_name.sightings = {1, 1, long_named.data(), false};
+  bad_name.sightings = wire::borrow_seq(long_named);
   ok &= claim_writer.write(bad_name);                           // a sighting name over the bound
   ok &= claim_writer.write(twin_claim(4, seq++, blue.data()));  // the reader still works after them
 
@@ -167,7 +167,7 @@ TEST_CASE("over-bound claims, presence and overrides from an unbounded twin in a
   for (const auto& c : got) ids.push_back(c.robot_id);
   CHECK(ids == std::vector<std::uint32_t>{1, 1, 3, 4});  // none for robot 2: every over-bound one dropped
   for (const auto& c : got) {
-    if (c.robot_id == 3) CHECK(c.sightings._length == picket_msg_MAX_SIGHTINGS);
+    if (c.robot_id == 3) CHECK(wire::length(c.sightings) == picket_msg_MAX_SIGHTINGS);
   }
   const auto announced = collect(presence, 1, 5000ms);
   REQUIRE(announced.size() == 1);

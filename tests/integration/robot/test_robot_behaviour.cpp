@@ -10,6 +10,7 @@
 #include <set>
 #include <thread>
 
+#include "picket/wire/sample.hpp"
 #include "sim_harness.hpp"
 
 using namespace picket::testing;
@@ -29,9 +30,7 @@ struct ClaimLog {
       if (!s.info(i).valid_data) continue;
       Entry e{s[i].frame, picket::wire::claim_mode_name(s[i].mode), s[i].target, s[i].target_distance_m, {},
               s[i].x_m, s[i].y_m, static_cast<double>(s[i].sim_time_ns) * 1e-9};
-      for (uint32_t k = 0; k < s[i].sightings._length; ++k) {
-        e.seen[s[i].sightings._buffer[k].intruder] = s[i].sightings._buffer[k].distance_m;
-      }
+      for (const auto& seen : picket::wire::view(s[i].sightings)) e.seen[seen.intruder] = seen.distance_m;
       claims[s[i].robot_id][s[i].frame] = e;
     }
   }

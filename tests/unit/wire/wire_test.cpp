@@ -141,6 +141,8 @@ TEST_CASE("a shutdown request triggers an attached waitset", "[wire]") {
   CHECK(reader.wait(DDS_SECS(1)));
 }
 
+// the wire helpers' own tests read the raw fields the helpers set (_length, _buffer, _release), and build a
+// sequence that names elements it has no buffer for on purpose: the one place tests touch them directly
 TEST_CASE("strings and vectors are borrowed into samples; sequences are viewed as spans", "[wire]") {
   std::string name = "robot_3";
   const std::string scenario = "thesis";
