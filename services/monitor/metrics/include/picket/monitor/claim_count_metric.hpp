@@ -22,7 +22,8 @@ class ClaimCountMetric : public Metric {
   void add_claim(const ClaimSample& claim) override;
   // Whether this claim (robot, session, seq) was received before: DDS hands a transient-local claim over
   // again when a participant is rediscovered (a lease that ran out under load); add_claim counts such a
-  // claim as a duplicate, not as received (it would hide a missed one).
+  // claim as a duplicate, not as received (it would hide a missed one), and RunMetrics hands it to no
+  // other metric.
   bool seen(const ClaimSample& claim) const;
   std::uint64_t duplicates() const { return duplicates_; }
   // Counts one claim the monitor refused to credit, by reason ("not_owner", "too_many_sightings", ...).
