@@ -13,9 +13,9 @@
 #include <sstream>
 #include <thread>
 
+#include "json_file.hpp"
 #include "picket/recorder/mcap_reader.hpp"
 #include "picket/wire/sample.hpp"
-#include "json_file.hpp"
 #include "sim_harness.hpp"
 
 using namespace picket::testing;

@@ -12,8 +12,8 @@
 #include <sstream>
 #include <thread>
 
-#include "picket/wire/sample.hpp"
 #include "json_file.hpp"
+#include "picket/wire/sample.hpp"
 #include "sim_harness.hpp"
 
 using namespace picket::testing;

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <thread>
 
-#include "picket/wire/sample.hpp"
 #include "json_file.hpp"
+#include "picket/wire/sample.hpp"
 #include "sim_harness.hpp"
 
 using namespace picket::testing;
