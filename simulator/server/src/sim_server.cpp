@@ -13,7 +13,6 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <thread>
 
 #include "picket/sim/contact_onsets.hpp"
 #include "picket/sim/fleet_registry.hpp"
@@ -413,10 +412,14 @@ struct SimServer::Impl {
   void wait_for_truth_readers() {
     const StartQuorum quorum(options.wait_truth_readers, options.wait_truth_readers_timeout_s);
     auto matched = [this] { return static_cast<int>(truth_writer.matched_readers()); };
-    // a plain sleep, not the waitset: a robot's presence (taken only once the readers are there) would
-    // keep the waitset triggered and this loop spinning a core for the whole wait
-    auto sleep = [] { std::this_thread::sleep_for(std::chrono::milliseconds(20)); };
-    if (wait_for_quorum(quorum, matched, sleep)) return;
+    // presence is taken meanwhile: fleet/robots keeps one sample per robot id, so a presence left untaken
+    // could be displaced by a later one from another participant (an outsider announcing the same id would
+    // then own it); and an untaken sample would keep the wait spinning
+    auto take_presence = [this] {
+      joining.wait(DDS_MSECS(20));
+      handle_presence();
+    };
+    if (wait_for_quorum(quorum, matched, take_presence)) return;
     spdlog::warn("only {} of {} truth readers after {:.0f} s; starting anyway", matched(), quorum.want(),
                  quorum.timeout_s());
   }
